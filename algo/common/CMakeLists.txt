@@ -1,0 +1,1 @@
+target_sources(mcc_algo PRIVATE common_checks.cpp)

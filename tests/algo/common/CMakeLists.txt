@@ -1,0 +1,1 @@
+# Tests of algo/common are added here.
