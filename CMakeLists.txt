@@ -24,6 +24,7 @@ endif()
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 
 add_subdirectory(algo)
+add_subdirectory(boards)
 add_subdirectory(tools)
 
 if(MCC_BUILD_BENCH)
