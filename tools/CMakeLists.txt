@@ -1,1 +1,3 @@
 # Host-side programs.
+add_subdirectory(maneuvers)
+add_subdirectory(replay)
