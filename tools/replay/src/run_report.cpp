@@ -1,0 +1,163 @@
+#include "mcc/replay/run_report.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+
+#include "mcc/replay/replay_run.hpp"
+
+namespace mcc::replay {
+
+namespace {
+
+constexpr float kReset = 1.0f, kHold = 2.0f, kOperate = 3.0f;
+constexpr double kRadToDeg = 57.29577951308232;
+
+// Indices of the CommandColumns in a table (resolved by name, so appended blocks do not
+// matter).
+struct CommandIndex {
+  std::array<std::size_t, CommandColumns::kNames.size()> col{};
+  bool ok = true;
+  explicit CommandIndex(const StepTable& t) {
+    for (std::size_t k = 0; k < col.size(); ++k) {
+      const auto c = t.column_index(CommandColumns::kNames[k]);
+      ok = ok && c.has_value();
+      col[k] = c.value_or(0);
+    }
+  }
+};
+
+std::string fixed(int decimals, double a) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", decimals, a);
+  return buf;
+}
+std::string general(int digits, double a) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, a);
+  return buf;
+}
+
+const char* mode_name(float m) {
+  if (m == kReset)
+    return "RESET";
+  if (m == kHold)
+    return "HOLD";
+  if (m == kOperate)
+    return "OPERATE";
+  return "?";
+}
+
+std::string largest_offset(const StepTable& t, std::size_t r) {
+  const CommandIndex ci(t);
+  std::size_t worst = 0;
+  float worst_v = -1.0f;
+  for (std::size_t k = 0; k < ci.col.size() - 3; ++k) {  // positions .. rates, not accels
+    const float v = std::fabs(t.at(r, ci.col[k]));
+    if (v > worst_v) {
+      worst_v = v;
+      worst = k;
+    }
+  }
+  return "|" + std::string(CommandColumns::kNames[worst]) +
+         "| = " + general(3, static_cast<double>(worst_v));
+}
+
+}  // namespace
+
+bool at_neutral(const StepTable& table, std::size_t r, const NeutralTolerance& tol) {
+  const CommandIndex ci(table);
+  if (!ci.ok || r >= table.rows())
+    return false;
+  // CommandColumns order: x y z, phi theta psi, xd yd zd, phid thetad psid, xdd ydd zdd.
+  const std::array<float, 4> bound{tol.position_m, tol.angle_rad, tol.velocity_mps, tol.rate_radps};
+  for (std::size_t k = 0; k < 12; ++k) {
+    if (!(std::fabs(table.at(r, ci.col[k])) <= bound[k / 3]))
+      return false;
+  }
+  return true;
+}
+
+std::vector<std::string> mode_transition_warnings(const StepTable& table, std::size_t first_line,
+                                                  const NeutralTolerance& tol) {
+  std::vector<std::string> w;
+  const auto mode_col = table.column_index("mode");
+  if (!mode_col)
+    return w;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    const float m = table.at(r, *mode_col);
+    const std::string where = "line " + std::to_string(first_line + r) + ": ";
+    if (r == 0) {
+      if (m != kReset) {
+        w.push_back(where + "the run starts in " + mode_name(m) +
+                    "; a firmware starts in RESET (RESETC2 needs a RESET step first)");
+      }
+      continue;
+    }
+    const float prev = table.at(r - 1, *mode_col);
+    if (m == prev)
+      continue;
+    if (m == kHold && prev == kReset && !at_neutral(table, r - 1, tol)) {
+      w.push_back(where + "HOLD before RESET reached neutral (" + largest_offset(table, r - 1) +
+                  " at the last RESET step); a firmware would refuse it");
+    } else if (m == kHold && prev == kOperate) {
+      w.push_back(where +
+                  "HOLD straight after OPERATE; a firmware allows HOLD only after RESET "
+                  "has reached neutral");
+    } else if (m == kOperate && prev != kHold) {
+      w.push_back(where + "OPERATE straight after " + mode_name(prev) +
+                  "; a firmware allows OPERATE only after HOLD");
+    }
+  }
+  return w;
+}
+
+std::string format_summary(const StepTable& table, const SummaryInfo& info,
+                           const NeutralTolerance& tol) {
+  std::string s = "mcc-replay summary: algorithm " + std::string(info.algorithm) + ", dt " +
+                  general(6, static_cast<double>(info.dt_s)) + " s, " +
+                  std::to_string(table.rows()) + " steps (" +
+                  fixed(3, static_cast<double>(table.rows()) * static_cast<double>(info.dt_s)) +
+                  " s)\n";
+  const auto mode_col = table.column_index("mode");
+  const CommandIndex ci(table);
+  if (!mode_col || !ci.ok || table.rows() == 0)
+    return s;
+  std::array<std::size_t, 3> steps{};
+  std::array<double, 6> peak{};
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    const float m = table.at(r, *mode_col);
+    const auto k = static_cast<std::size_t>(m) - 1;
+    if (k < 3)
+      ++steps[k];
+    if (m != kOperate)
+      continue;
+    for (std::size_t j = 0; j < 6; ++j) {
+      peak[j] = std::max(peak[j], static_cast<double>(std::fabs(table.at(r, ci.col[j]))));
+    }
+  }
+  const char* names[3] = {"RESET", "HOLD", "OPERATE"};
+  for (std::size_t k = 0; k < 3; ++k) {
+    s += "  " + std::string(names[k]) + ": " + std::to_string(steps[k]) + " steps (" +
+         fixed(3, static_cast<double>(steps[k]) * static_cast<double>(info.dt_s)) + " s)\n";
+  }
+  if (steps[2] != 0) {
+    s += "  peak in OPERATE: |x| " + fixed(4, peak[0]) + " m, |y| " + fixed(4, peak[1]) +
+         " m, |z| " + fixed(4, peak[2]) + " m; |phi| " + fixed(3, peak[3] * kRadToDeg) +
+         " deg, |theta| " + fixed(3, peak[4] * kRadToDeg) + " deg, |psi| " +
+         fixed(3, peak[5] * kRadToDeg) + " deg\n";
+  }
+  const std::size_t last = table.rows() - 1;
+  const bool neutral = at_neutral(table, last, tol);
+  s += std::string("  ended at neutral: ") + (neutral ? "yes" : "no") + " (last mode " +
+       mode_name(table.at(last, *mode_col)) +
+       (neutral ? ")" : ", " + largest_offset(table, last) + ")") + "\n";
+  s += "  mode-transition warnings: " + std::to_string(info.warnings) + "\n";
+  if (info.run_time_s >= 0.0) {
+    s += "  step loop: " + fixed(1, info.run_time_s * 1e3) + " ms (" +
+         fixed(3, info.run_time_s * 1e6 / static_cast<double>(table.rows())) + " us/step)\n";
+  }
+  return s;
+}
+
+}  // namespace mcc::replay
