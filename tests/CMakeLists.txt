@@ -15,3 +15,7 @@ function(mcc_add_gtest name)
 endfunction()
 
 add_subdirectory(algo)
+add_subdirectory(boards)
+add_subdirectory(tools)
+add_subdirectory(system)
+add_subdirectory(golden)
