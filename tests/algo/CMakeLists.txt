@@ -1,2 +1,3 @@
 add_subdirectory(common)
 add_subdirectory(optimal)
+add_subdirectory(kinematics)
