@@ -4,3 +4,4 @@ target_sources(mcc_algo PRIVATE
   seed_braking_limiter.cpp
   invplf.cpp
   platform_kinematics.cpp)
+target_sources(mcc_algo PRIVATE envelope_limiter.cpp)
