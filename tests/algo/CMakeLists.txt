@@ -1,3 +1,4 @@
 add_subdirectory(common)
 add_subdirectory(optimal)
+add_subdirectory(nonlinear)
 add_subdirectory(kinematics)
