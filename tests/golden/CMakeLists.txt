@@ -1,0 +1,161 @@
+# Golden reference: the seed's own FORTRAN listing (Section 8), transcribed into fixed-form
+# FORTRAN 77 with only the documented OCR/listing errata repaired (each marked
+# `C MCC-ERRATUM:`), run by a host program `seed-replay` on the replay CSV, and compared
+# column by column with the C++ port (`mcc-replay`). See docs/golden.md.
+#
+# Built only when a Fortran compiler is found (Debian: gfortran).
+
+include(CheckLanguage)
+check_language(Fortran)
+if(NOT CMAKE_Fortran_COMPILER)
+  message(STATUS "golden: no Fortran compiler found: the seed reference and the golden tests are "
+                 "not built (apt-get install gfortran)")
+  return()
+endif()
+enable_language(Fortran)
+
+set(SEED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fortran)
+
+# The listing relies on static storage (SAVE semantics, DATA-initialised locals such as INVPLF's
+# warm start and JACKDRVR's braking state): -fno-automatic. -std=legacy accepts the F77 idioms
+# (arithmetic IF, shared DO terminations, DATA among executable statements). Fixed -O2, whatever
+# the build type, so the reference and the peer timings are those of "gfortran -O2". -w: the
+# listing's implicit REAL->INTEGER DATA of the dead adaptive-algorithm constants and its
+# unused variables would otherwise warn; mcc_warnings is deliberately not applied here.
+set(SEED_FFLAGS -O2 -std=legacy -fno-automatic -w)
+
+set(SEED_ROUTINES
+    gainopt3 gainopt4 integ3 integ4 invplf jackdrvr liba newopt4 nfilr nfilx nfily nfilz ofil3
+    resetc2 simq state4 vmult washopt3 winit2 winit4 wtrim3)
+set(SEED_SOURCES)
+foreach(r IN LISTS SEED_ROUTINES)
+  list(APPEND SEED_SOURCES ${SEED_DIR}/${r}.f)
+endforeach()
+
+function(mcc_seed_library name)
+  cmake_parse_arguments(L "" "" "SOURCES;OPTIONS" ${ARGN})
+  add_library(${name} STATIC ${L_SOURCES})
+  target_include_directories(${name} PRIVATE ${SEED_DIR})
+  target_compile_options(${name} PRIVATE ${SEED_FFLAGS} ${L_OPTIONS})
+endfunction()
+
+# 1. The listing as printed: 3 excitatory-vector presentations per step (DO L=1,3).
+mcc_seed_library(mcc_seed_listing SOURCES ${SEED_SOURCES})
+
+# 2. "All presentations": the same sources with the presentation loop of each NFIL* widened to
+#    the channel's n (NFILX/NFILY 11, NFILZ 6, NFILR 5), generated at configure time by a plain
+#    text replacement of `DO L=1,3` (the only change).
+set(SEED_ALL_SOURCES)
+foreach(r IN LISTS SEED_ROUTINES)
+  set(src ${SEED_DIR}/${r}.f)
+  if(r MATCHES "^nfil(x|y|z|r)$")
+    set(n_x 11)
+    set(n_y 11)
+    set(n_z 6)
+    set(n_r 5)
+    set(n ${n_${CMAKE_MATCH_1}})
+    file(READ ${src} text)
+    string(REPLACE "DO L=1,3" "DO L=1,${n}" text_all "${text}")
+    if(text_all STREQUAL text)
+      message(FATAL_ERROR "golden: 'DO L=1,3' not found in ${src}")
+    endif()
+    set(out ${CMAKE_CURRENT_BINARY_DIR}/all/${r}.f)
+    file(WRITE ${out}.tmp "${text_all}")
+    configure_file(${out}.tmp ${out} COPYONLY)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${src})
+    list(APPEND SEED_ALL_SOURCES ${out})
+  else()
+    list(APPEND SEED_ALL_SOURCES ${src})
+  endif()
+endforeach()
+mcc_seed_library(mcc_seed_listing_all SOURCES ${SEED_ALL_SOURCES})
+
+# 3. The same listing in double precision (-fdefault-real-8): not a reference, a yardstick.
+#    |single - double| measures the rounding floor that the tolerances are built on.
+mcc_seed_library(mcc_seed_listing_dp SOURCES ${SEED_SOURCES} OPTIONS -fdefault-real-8 -fdefault-double-8)
+
+function(mcc_seed_replay name lib)
+  cmake_parse_arguments(E "" "" "OPTIONS" ${ARGN})
+  add_executable(${name} ${SEED_DIR}/seedreplay.f)
+  target_include_directories(${name} PRIVATE ${SEED_DIR})
+  target_compile_options(${name} PRIVATE ${SEED_FFLAGS} ${E_OPTIONS})
+  target_link_libraries(${name} PRIVATE ${lib})
+  set_target_properties(${name} PROPERTIES LINKER_LANGUAGE Fortran)
+endfunction()
+
+mcc_seed_replay(seed-replay mcc_seed_listing)
+mcc_seed_replay(seed-replay-all mcc_seed_listing_all)
+mcc_seed_replay(seed-replay-dp mcc_seed_listing_dp OPTIONS -fdefault-real-8 -fdefault-double-8)
+
+# Structural checks of the transcription (run by golden.seed.self_checks).
+add_executable(seed-check ${SEED_DIR}/seedcheck.f)
+target_include_directories(seed-check PRIVATE ${SEED_DIR})
+target_compile_options(seed-check PRIVATE ${SEED_FFLAGS})
+target_link_libraries(seed-check PRIVATE mcc_seed_listing)
+
+# Peer timings of the listing (docs/golden.md "Peer timings"); not a test.
+add_executable(seed-timing ${SEED_DIR}/seedtiming.f)
+target_include_directories(seed-timing PRIVATE ${SEED_DIR})
+target_compile_options(seed-timing PRIVATE ${SEED_FFLAGS})
+target_link_libraries(seed-timing PRIVATE mcc_seed_listing)
+add_executable(seed-timing-all ${SEED_DIR}/seedtiming.f)
+target_include_directories(seed-timing-all PRIVATE ${SEED_DIR})
+target_compile_options(seed-timing-all PRIVATE ${SEED_FFLAGS})
+target_link_libraries(seed-timing-all PRIVATE mcc_seed_listing_all)
+
+# Host-side helpers (C++).
+add_executable(golden-compare golden_compare.cpp)
+target_link_libraries(golden-compare PRIVATE mcc_warnings)
+add_executable(golden-maneuvers golden_maneuvers.cpp)
+target_link_libraries(golden-maneuvers PRIVATE mcc_warnings)
+
+# ---- tests (label golden) ----
+set(GOLDEN_RUN ${CMAKE_CURRENT_SOURCE_DIR}/run_golden.cmake)
+set(GOLDEN_WORK ${CMAKE_CURRENT_BINARY_DIR}/work)
+if(TARGET mcc-replay)
+  set(GOLDEN_CPP $<TARGET_FILE:mcc-replay>)
+else()
+  set(GOLDEN_CPP "")
+endif()
+
+# Maneuvers: the replay tool's built-in ones (issue 2/3 names) and golden-maneuvers' own. A
+# built-in name the replay tool does not (yet) list is reported as skipped.
+set(GOLDEN_BUILTIN rest pitch-doublet surge-step takeoff landing-turbulence aggressive-liftoff)
+set(GOLDEN_OWN pitch-doublet surge-step takeoff-roll)
+
+function(mcc_golden_test name)
+  cmake_parse_arguments(G "" "ALGO;SOURCE;MANEUVER;SEED" "" ${ARGN})
+  add_test(NAME ${name}
+           COMMAND ${CMAKE_COMMAND} -DALGO=${G_ALGO} -DSOURCE=${G_SOURCE}
+                   -DMANEUVER=${G_MANEUVER} -DSEED=${G_SEED} -DCPP=${GOLDEN_CPP}
+                   -DGEN=$<TARGET_FILE:golden-maneuvers> -DCOMPARE=$<TARGET_FILE:golden-compare>
+                   -DWORK=${GOLDEN_WORK}/${name} -P ${GOLDEN_RUN})
+  set_tests_properties(${name} PROPERTIES LABELS golden SKIP_REGULAR_EXPRESSION "GOLDEN-SKIP:"
+                                          TIMEOUT 300)
+endfunction()
+
+foreach(algo optimal nonlinear)
+  foreach(m IN LISTS GOLDEN_OWN)
+    mcc_golden_test(golden.${algo}.own.${m} ALGO ${algo} SOURCE own MANEUVER ${m}
+                    SEED $<TARGET_FILE:seed-replay>)
+  endforeach()
+  foreach(m IN LISTS GOLDEN_BUILTIN)
+    mcc_golden_test(golden.${algo}.builtin.${m} ALGO ${algo} SOURCE builtin MANEUVER ${m}
+                    SEED $<TARGET_FILE:seed-replay>)
+  endforeach()
+endforeach()
+# All presentations per step (nonlinear only).
+foreach(m IN LISTS GOLDEN_OWN)
+  mcc_golden_test(golden.nonlinear_all.own.${m} ALGO nonlinear_all SOURCE own MANEUVER ${m}
+                  SEED $<TARGET_FILE:seed-replay-all>)
+endforeach()
+
+# The reference itself: its errata-free transcription reproduces the listing's structure
+# (checks that need no C++ side; see run_seed_checks.cmake).
+add_test(NAME golden.seed.self_checks
+         COMMAND ${CMAKE_COMMAND} -DSEED=$<TARGET_FILE:seed-replay>
+                 -DSEED_DP=$<TARGET_FILE:seed-replay-dp> -DCHECK=$<TARGET_FILE:seed-check>
+                 -DGEN=$<TARGET_FILE:golden-maneuvers>
+                 -DCOMPARE=$<TARGET_FILE:golden-compare> -DWORK=${GOLDEN_WORK}/self_checks -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/run_seed_checks.cmake)
+set_tests_properties(golden.seed.self_checks PROPERTIES LABELS golden TIMEOUT 300)

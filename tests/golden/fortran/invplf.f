@@ -1,0 +1,125 @@
+C THIS SUBROUTINE WILL UNDERTAKE AN INVERSE TRANSFORMATION DEVELOPED
+C BY THE NEWTON-RAPHSON TECHNIQUE. LEG EXTENSIONS WILL BE TRANSFORMED
+C TO THE DEGREES OF FREEDOM. THIS INVERSE TRANSFORMATION IS PERFORMED
+C BY AN ITERATIVE METHOD DENOTED AS NEWTON-RAPHSON TECHNIQUE.
+C ITERATIONS ARE TERMINATED WHEN THE DIFFERENCE BETWEEN TWO SUBSEQUENT
+C ITERATIONS IS LESS THAN SOME ERROR CRITERION.
+
+C RLI IS THE LEG EXTENSIONS.
+C SSI IS THE TRANSLATIONAL DISPLACEMENT OF THE PLATFORM.
+C BETAS IS THE ANGULAR DISPLACEMENT OF THE PLATFORM.
+C XS,YS,ZS: COORDINATES OF THE FIXED ENDS OF THE LEGS.
+C XM,YM,ZM: COORDINATES OF THE MOVING ENDS OF THE LEGS.
+C AAIS,BBII: GEOMETRY OF THE MOTION SYSTEM.
+C SSIIN: INITIAL TRANSLATIONAL DISPLACEMENT.
+C RRS: VECTOR NOT USED BY THIS SUBROUTINE.
+C LENEUT: LENGTH OF LEGS IN NEUTRAL POSITION.
+C
+      SUBROUTINE INVPLF
+      REAL RAML(6),XS(6),YS(6),ZS(6),XM(6),YM(6),ZM(6)
+      REAL F(6),PFX(6),PFY(6),PFZ(6),PFS(6),PFT(6),PFP(6),
+     +    A(3,3),ZEBRA(36),P
+
+      INCLUDE 'matrix1c.com'
+
+      DATA IFLAG/0/
+C*****
+C INITIALIZE SIMULATOR POSITION.
+      DATA X/0./,Y/0./,Z/0./,P/0./,T/0./,S/0./
+C*****
+C
+      SAVE
+
+      IF(IFLAG.EQ.0) THEN
+      DO JACK=1,6
+      XM(JACK)=AAIS(1,JACK)
+      YM(JACK)=AAIS(2,JACK)
+      ZM(JACK)=AAIS(3,JACK)
+      XS(JACK)=BBII(1,JACK)
+      YS(JACK)=BBII(2,JACK)
+      ZS(JACK)=BBII(3,JACK)
+      END DO
+      IFLAG=1
+      END IF
+C*****
+C    X=SSI(1)+SSIIN(1)
+C    Y=SSI(2)+SSIIN(2)
+C    Z=SSI(3)+SSIIN(3)
+C    P=BETAS(1)
+C    T=BETAS(2)
+C    S=BETAS(3)
+C*****
+      DO JACK=1,6
+      RAML(JACK)=RLI(JACK)+LENEUT
+      END DO
+
+
+      IT=0
+9     CONTINUE
+      A(1,1)=COS(S)*COS(T)
+      A(1,2)=SIN(S)*COS(T)
+      A(1,3)=-SIN(T)
+      A(2,1)=COS(S)*SIN(T)*SIN(P)-SIN(S)*COS(P)
+      A(2,2)=SIN(S)*SIN(T)*SIN(P)+COS(S)*COS(P)
+      A(2,3)=COS(T)*SIN(P)
+      A(3,1)=COS(S)*SIN(T)*COS(P)+SIN(S)*SIN(P)
+      A(3,2)=-SIN(S)*SIN(T)*COS(P)-COS(S)*SIN(P)
+      A(3,3)=COS(T)*COS(P)
+      DO 17 I=1,6
+      F(I)=XM(I)**2.+YM(I)**2.+ZM(I)**2.+XS(I)**2.+YS(I)**2.+
+     +    ZS(I)**2.+X**2.+Y**2.+Z**2.-RAML(I)**2.
+     +    +2.*(X-XS(I))*(XM(I)*A(1,1)+YM(I)*A(2,1)+ZM(I)*A(3,1))
+     +    +2.*(Y-YS(I))*(XM(I)*A(1,2)+YM(I)*A(2,2)+ZM(I)*A(3,2))
+     +    +2.*(Z-ZS(I))*(XM(I)*A(1,3)+YM(I)*A(2,3)+ZM(I)*A(3,3))
+     +    -2.*(X*XS(I)+Y*YS(I)+Z*ZS(I))
+      PFX(I)=2.*(X+XM(I)*A(1,1)+YM(I)*A(2,1)+ZM(I)*A(3,1)-XS(I))
+      PFY(I)=2.*(Y+XM(I)*A(1,2)+YM(I)*A(2,2)+ZM(I)*A(3,2)-YS(I))
+      PFZ(I)=2.*(Z+XM(I)*A(1,3)+YM(I)*A(2,3)+ZM(I)*A(3,3)-ZS(I))
+      PFS(I)=-2.*(X-XS(I))*(XM(I)*A(1,2)+YM(I)*A(2,2)+ZM(I)*A(3,2))
+     +    +2.*(Y-YS(I))*(XM(I)*A(1,1)+YM(I)*A(2,1)+ZM(I)*A(3,1))
+      PFT(I)=2.*(X-XS(I))*(-XM(I)*SIN(T)*COS(S)+YM(I)*SIN(P)*COS(T)*
+     +    COS(S)+ZM(I)*COS(P)*COS(T)*COS(S))+2.*(Y-YS(I))*(-XM(I)*
+     +    SIN(T)*SIN(S)+YM(I)*SIN(P)*COS(T)*SIN(S)+ZM(I)*COS(P)*COS(T)
+     +    *SIN(S))-2.*(Z-ZS(I))*(XM(I)*COS(T)+YM(I)*SIN(P)*SIN(T)
+     +    +ZM(I)*COS(P)*SIN(T))
+      PFP(I)=2.*(X-XS(I))*(YM(I)*A(3,1)-ZM(I)*A(2,1))
+     +    +2.*(Y-YS(I))*(YM(I)*A(3,2)-ZM(I)*A(2,2))
+     +    +2.*(Z-ZS(I))*(YM(I)*A(3,3)-ZM(I)*A(2,3))
+17    CONTINUE
+      DO 1 N=1,6
+      ZEBRA(N)=PFX(N)
+      ZEBRA(N+6)=PFY(N)
+      ZEBRA(N+12)=PFZ(N)
+      ZEBRA(N+18)=PFS(N)
+      ZEBRA(N+24)=PFT(N)
+      ZEBRA(N+30)=PFP(N)
+1     CONTINUE
+      N=6
+      CALL SIMQ(ZEBRA,F,N,KS)
+      IF(KS.EQ.1) THEN
+      WRITE(*,*) ' 1 MATRIX IS SINGULAR'
+      GOTO 22
+      END IF
+      IT=IT+1
+      IF(IT.EQ.51) GO TO 22
+      X=X-F(1)
+      Y=Y-F(2)
+      Z=Z-F(3)
+      S=S-F(4)
+      T=T-F(5)
+      P=P-F(6)
+      ZLIM1=0.01
+      ZLIM2=0.1/57.296
+      IF(MAX(ABS(F(1)),ABS(F(2)),ABS(F(3))).GT.ZLIM1) GO TO 9
+
+
+      IF(MAX(ABS(F(4)),ABS(F(5)),ABS(F(6))).GT.ZLIM2)GOTO9
+22    SSI (1) =X
+      SSI (2) =Y
+      SSI (3) =Z
+      BETAS (1) =P
+      BETAS (2) =T
+      BETAS (3) =S
+      RETURN
+      END
+C

@@ -1,0 +1,229 @@
+      SUBROUTINE RESETC2
+C
+C      THIS ROUTINE:
+C
+C      (1) DOES T=0 INITIALIZATION OF MOTION VARIABLES
+C
+C      (2) USES A SECOND ORDER SCHEME TO DRIVE TO THE NEUTRAL
+C          POSITION. (OVERDAMPED OSCILLATOR; ZETA = 1.5, OMEGAN = 1.0 )
+C
+      INCLUDE 'comint2.com'
+C
+      INCLUDE 'wcom2.com'
+C
+      INCLUDE 'matrix1c.com'
+C
+C*****
+C
+C      GAINS, ACCELERATION AND VELOCITY LIMITS FOR SECOND ORDER.
+C
+C      VALUES FOR ACCELERATION AND VELOCITY ARE METERS/SEC**2
+C      AND METERS/SEC.  ROTATIONS AND ROTATIONAL VELOCITIES
+C      ARE IN RADIANS AND RADIANS/SECOND.
+C*****
+C
+C      .03492 RADIANS/SEC**2 == 2.0  DEG/SEC**2
+C      .294  METERS/SEC**2  == .03  G
+C
+      PARAMETER (A_ACCLIM = .03491)
+      PARAMETER (T_ACCLIM = .294  )
+C
+C      THESE PARAMETERS ARE SET TO THE PERFORMANCE LIMIT OF THE BASE
+C
+C      .2617 RAD/SEC == 15 DEG/SEC
+C      .610  METERS/SEC
+C
+      PARAMETER (A_VELLIM = .2617 )
+      PARAMETER (T_VELLIM = .610  )
+C
+C      VALUES FOR X FILTER
+C
+      DATA XDDLIM /  T_ACCLIM /
+      DATA XDLIM  /  T_VELLIM /
+C
+C      VALUES FOR Y FILTER
+C
+      DATA YDDLIM /  T_ACCLIM /
+      DATA YDLIM  /  T_VELLIM /
+C
+C      VALUES FOR Z FILTER
+C
+      DATA ZDDLIM /  T_ACCLIM /
+      DATA ZDLIM  /  T_VELLIM /
+C
+C      VALUES FOR PSI FILTER
+C
+      DATA PSIDDLIM /  A_ACCLIM /
+      DATA PSIDLIM  /  A_VELLIM /
+C
+C      VALUES FOR THETA FILTER
+C
+      DATA THEDDLIM /  A_ACCLIM /
+      DATA THEDLIM  /  A_VELLIM /
+C
+C      VALUES FOR PHI FILTER
+C
+      DATA PHIDDLIM /  A_ACCLIM /
+      DATA PHIDLIM  /  A_VELLIM /
+      DATA TWOZOMGN/ 3.0 /
+C
+C      local functions
+C MCC-ERRATUM: the OCR prints the statement function CLIMIT from column
+C 1, where fixed-form FORTRAN would read its 'C' as a comment mark
+C (the same trap as OFIL3's 'C2 (1) =DT*'); it is code.
+      CLIMIT(X,XMIN,XMAX) = MIN( MAX( X, XMIN ), XMAX )
+C
+C      If last operate run ended braked, reset braking algorithm
+C      to unbraked state
+C
+      IF (FLAG2.EQ.1) THEN
+      X = SSI(1)
+      Y = SSI(2)
+      Z = SSI(3)
+      PHI = BETAS(1)
+      THE = BETAS(2)
+      PSI = BETAS(3)
+      DO IJ=1,6
+      RLID(IJ)=0.
+      RLIDO(IJ)=0.
+      END DO
+      IT2=0
+      FLAG2=0
+      END IF
+
+C
+C      T = 0 INITIALIZATION;
+C
+      T      = 0.
+      INT    = 0
+      DXDLX  = 0.
+      DXDLXD = 0.
+      DXDDX  = 0.
+      DXDDXD = 0.
+      DTHDDX = 0.
+      LAMX   = LAMX0
+      DELX   = DELX0
+      DYDLY  = 0.
+      DYDLYD = 0.
+      DYDDY  = 0.
+      DYDDYD = 0.
+      DPHDDY = 0.
+      LAMY   = LAMY0
+      DELY   = DELY0
+      DZDEZ  = 0.
+
+
+
+      DZDEZD = 0.
+      ETAZ   = ETAZ0
+      DPSDE  = 0.
+      ETAPS  = ETAPS0
+
+
+
+C
+C   FADE TO THE NEUTRAL POSITION USING SECOND ORDER FILTER TO ROVIDE
+C   VELOCITY AND ACCELERATION CONTROL.
+C
+C
+
+
+
+C   DRIVE X TO NEUTRAL POSITION (X = 0)
+C
+
+
+
+      XDDF = -X - TWOZOMGN*XD
+      XDD  = CLIMIT(XDDF, -XDDLIM, XDDLIM)
+      XDF  = XD + XDD*H
+      XD   = CLIMIT(XDF, -XDLIM, XDLIM)
+      X    = X + XD*H
+
+
+
+C
+C   DRIVE Y TO NEUTRAL POSITION (Y = 0)
+C
+
+
+
+      YDDF = -Y - TWOZOMGN*YD
+      YDD  = CLIMIT(YDDF, -YDDLIM, YDDLIM)
+      YDF  = YD + YDD*H
+      YD   = CLIMIT(YDF, -YDLIM, YDLIM)
+      Y    = Y + YD*H
+
+
+
+C
+C   DRIVE Z TO NEUTRAL POSITION (Z = 0)
+C
+
+
+
+      ZDDF = -Z - TWOZOMGN*ZD
+      ZDD  = CLIMIT(ZDDF, -ZDDLIM, ZDDLIM)
+      ZDF  = ZD + ZDD*H
+      ZD   = CLIMIT(ZDF, -ZDLIM, ZDLIM)
+      Z    = Z + ZD*H
+
+
+
+C
+C   DRIVE PSI TO NEUTRAL POSITION (PSI = 0)
+C
+
+
+
+      PSIDDF = -PSI - TWOZOMGN*PSID
+      PSIDDFL = CLIMIT(PSIDDF, -PSIDDLIM, PSIDDLIM)
+      PSIDF  = PSID + PSIDDFL*H
+      PSID   = CLIMIT(PSIDF, -PSIDLIM, PSIDLIM)
+      PSI    = PSI + PSID*H
+
+
+
+C
+C   DRIVE THETA TO NEUTRAL POSITION (THETA = 0)
+C
+
+
+
+      THEDDF = -THE - TWOZOMGN*THED
+      THEDDFL = CLIMIT(THEDDF, -THEDDLIM, THEDDLIM)
+      THEDF  = THED + THEDDFL*H
+      THED   = CLIMIT(THEDF, -THEDLIM, THEDLIM)
+      THE    = THE + THED*H
+
+
+
+C
+C   DRIVE PHI TO NEUTRAL POSITION (PHI = 0)
+C
+
+
+
+      PHIDDF = -PHI - TWOZOMGN*PHID
+      PHIDDFL = CLIMIT(PHIDDF, -PHIDDLIM, PHIDDLIM)
+      PHIDF  = PHID + PHIDDFL*H
+      PHID   = CLIMIT(PHIDF, -PHIDLIM, PHIDLIM)
+      PHI    = PHI + PHID*H
+
+
+C
+C
+C
+
+C     DUMMY INTEGRATIONS
+
+      XD1 = XD
+      DXDLXD1 = DXDLXD
+      DXDDXD1 = DXDDXD
+      YD1 = YD
+      DYDLYD1 = DYDLYD
+      DYDDYD1 = DYDDYD
+      ZD1 = ZD
+      DZDEZD1 = DZDEZD
+      RETURN
+      END
