@@ -53,13 +53,18 @@ const Entry* find(std::string_view name) {
   return nullptr;
 }
 
-// A sample exactly on a phase boundary (within float rounding of k * dt) belongs to the later
-// phase.
+// Tolerance of "t reaches a boundary": a sample within 1 % of a step of a phase boundary (or of
+// the end) belongs to the later phase (is included). The relative term covers the rounding of
+// k * dt with a float dt (relative error up to 6e-8), so that every dt = 0.016 / 2^n sees the
+// same boundaries.
+double boundary_tolerance(double t, double dt) {
+  return 0.01 * dt + 1.0e-7 * t;
+}
+
 mcc::algo::Mode mode_at(double t, double dt) {
-  const double eps = 1.0e-3 * dt;
-  if (t < kResetDurationS - eps)
+  if (t < kResetDurationS - boundary_tolerance(kResetDurationS, dt))
     return mcc::algo::Mode::Reset;
-  if (t < kOperateStartS - eps)
+  if (t < kOperateStartS - boundary_tolerance(kOperateStartS, dt))
     return mcc::algo::Mode::Hold;
   return mcc::algo::Mode::Operate;
 }
@@ -87,7 +92,8 @@ bool generate_maneuver(std::string_view name, float dt_s, std::vector<Sample>& o
     return false;
   const auto model = e->make();
   const double dt = static_cast<double>(dt_s);
-  const auto last = static_cast<std::size_t>(std::floor(model->duration_s() / dt + 1.0e-3));
+  const double end = model->duration_s();
+  const auto last = static_cast<std::size_t>(std::floor((end + boundary_tolerance(end, dt)) / dt));
   out.reserve(last + 1);
   const detail::FlightState initial = model->state(kOperateStartS);
   for (std::size_t k = 0; k <= last; ++k) {

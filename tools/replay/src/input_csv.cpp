@@ -92,10 +92,17 @@ class Parser {
                         expected_header() + ")");
       }
     }
-    if (n != kFieldCount) {
-      return fail(1, std::min(n, kFieldCount + 1),
+    if (n < kFieldCount) {
+      return fail(1, n + 1,
                   "wrong header: " + std::to_string(n) + " columns, expected " +
-                      std::to_string(kFieldCount) + " (" + expected_header() + ")");
+                      std::to_string(kFieldCount) + ", " + quoted(kInputColumns[n]) +
+                      " is missing (" + expected_header() + ")");
+    }
+    if (n > kFieldCount) {
+      return fail(1, kFieldCount + 1,
+                  "wrong header: " + std::to_string(n) + " columns, expected " +
+                      std::to_string(kFieldCount) + ", extra column after \"w_gust\" (" +
+                      expected_header() + ")");
     }
     return true;
   }
