@@ -40,16 +40,16 @@ class TableReader {
   void mark_known(std::string_view key) { known_.insert(std::string(key)); }
   bool has(std::string_view key) const { return table_ != nullptr && table_->contains(key); }
 
-  static bool number_of(const toml::node& n, float& out) {
-    if (!n.is_number())
+  static bool number_of(const toml::node* n, float& out) {
+    if (n == nullptr || !n->is_number())
       return false;
-    out = static_cast<float>(*n.value<double>());  // out of float range -> inf -> validator
+    out = static_cast<float>(n->value<double>().value_or(0.0));  // beyond float -> inf -> validator
     return true;
   }
 
   void read_float(std::string_view key, float& out) {
     const toml::node* n = get(key);
-    if (n != nullptr && !number_of(*n, out))
+    if (n != nullptr && !number_of(n, out))
       fail(path(key), "must be a number");
   }
 
@@ -90,7 +90,7 @@ class TableReader {
       return;
     }
     for (std::size_t i = 0; i < 3; ++i) {
-      if (!number_of(*a->get(i), out[i]))
+      if (!number_of(&(*a)[i], out[i]))
         fail(field, "must be an array of 3 numbers [x, y, z]");
     }
   }
@@ -105,7 +105,7 @@ class TableReader {
     if (a == nullptr)
       return;
     for (std::size_t j = 0; j < 6; ++j) {
-      read_point(*a->get(j), path(key) + "[" + std::to_string(j) + "]", out[j]);
+      read_point((*a)[j], path(key) + "[" + std::to_string(j) + "]", out[j]);
     }
   }
 
@@ -217,7 +217,7 @@ NamedBoard read_board(const toml::table& root, std::vector<BoardError>& errors) 
   {
     if (const toml::array* ids = can.read_array("actuator_node_ids", 6)) {
       for (std::size_t j = 0; j < 6; ++j) {
-        can.read_int(*ids->get(j), "can.actuator_node_ids[" + std::to_string(j) + "]",
+        can.read_int((*ids)[j], "can.actuator_node_ids[" + std::to_string(j) + "]",
                      b.can.actuators[j]);
       }
     }
