@@ -254,7 +254,7 @@ void EnvelopeLimiter::restrain(const LegVector& li, const LegVector& u, const Le
       hi_f = lo_f;
     }
     vn(j) = std::clamp(v(j) + fraction * (target(j) - v(j)), lo_f, hi_f);
-    rn(j) = std::clamp(r(j) + vn(j) * dt, lo_m_, hi_m_);  // the 0.999 clamp: never active
+    rn(j) = std::clamp(r(j) + vn(j) * dt, lo_m_, hi_m_);  // the 0.999 clamp: rounding only
   }
 
   out_.accel_mps2 = (vn - v) / dt;

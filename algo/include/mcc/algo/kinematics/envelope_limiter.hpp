@@ -8,25 +8,31 @@
 //     B(r) = [ -v_max(r - L), v_max(U - r) ],   v_max = braking curve at a_env = b0 * ACMAX
 // (envelope_math.hpp; the discrete form of Eq. A.1 / Figure A.2). Every step is one of:
 //
-//  FOLLOW (brake = false). The tracking error e = RLI - LI and its rate de obey a double
-//    integrator driven by the limiter's own acceleration, bounded by ACMAX: de is steered onto
-//    the discrete braking curve toward e = 0 and lands on it exactly (dead-beat finish), so
-//    the output is the command plus a decaying offset. With e = de = 0 it is the identity:
-//    RLI = LI, bit for bit. Taken when the command's own step is inside the envelope (at the
-//    command's position) and the resulting output step is inside B(RLI) for all six legs.
-//  RESTRAIN (brake = true). Otherwise. The velocity the follow law wants, w = u + de*, is
-//    scaled by ONE factor s in [0, 1] for all legs so that s*w is in the envelope of every leg
-//    (the platform keeps the direction of the cue instead of twisting), the leg velocities
-//    then move toward s*w by one common fraction so that no leg changes velocity by more
-//    than ACMAX*dt, and a last per-leg projection onto B(r) ∩ [v - ACMAX dt, v + ACMAX dt]
-//    (never empty: the envelope is invariant) keeps the guarantees exact.
+//  FOLLOW: the command's own step is inside the envelope (at the command's position, ending
+//    inside [L, U]) on all six legs. The tracking error e = RLI - LI and its rate de obey a
+//    double integrator driven by the limiter's own acceleration, |dde| <= ACMAX: de is
+//    steered onto the discrete braking curve toward e = 0 and lands on it exactly (dead-beat
+//    finish), so the output is the command plus a decaying offset; with e = de = 0 it is the
+//    identity RLI = LI, bit for bit. A leg whose merge step would leave B(RLI) takes the
+//    envelope speed instead (brake = true for that step); its deceleration is then at most
+//    a_env, because the envelope is invariant.
+//  RESTRAIN (brake = true): the command is outside. The velocity the limiter wants,
+//    w = u - g*e (command velocity plus a homothetic pursuit of the error), is scaled by ONE
+//    factor s in [0, 1] for all legs from the path envelope (the platform, moving along w,
+//    can stop with the fastest leg at a_env and the others in proportion): the platform keeps
+//    the direction of the cue instead of twisting. The leg velocities move toward s*w by one
+//    common fraction so that no leg changes velocity by more than ACMAX*dt, and a last
+//    per-leg projection onto B(r) ∩ [v - ACMAX dt, v + ACMAX dt] (never empty: the envelope is
+//    invariant) keeps the guarantees exact when the direction of w changes.
 //
-// Guarantees (docs/envelope-limiter.md): (a) RLI in [L, U] always; (b) while restraining, and
-// on the step that ends a restraint, |RLIDD| <= ACMAX (plus float rounding); in FOLLOW the
-// limiter adds at most ACMAX to the command's acceleration; (c) once the command is inside
-// the envelope, exact tracking after the bang-bang time of the error state (continuous bound
-// min_time_to_rest_s(e, de, ACMAX) plus a few steps), unless the command's own motion along
-// the envelope edge blocks the merge (stated in the doc, counted in the tests).
+// Guarantees (docs/envelope-limiter.md): (a) RLI in [L, U] always; (b) in RESTRAIN and on the
+// step that leaves it, |RLIDD| <= ACMAX on every leg; a leg held to the envelope in FOLLOW
+// decelerates by at most ACMAX; otherwise in FOLLOW the limiter adds at most ACMAX to the
+// command's acceleration; all measured on the float RLI (the limiter plans with ACMAX minus a
+// rounding guard). (c) once the command is inside the envelope, exact tracking after the
+// bang-bang time of the error state, min_time_to_rest_s(e, de, ACMAX) plus a few steps, when
+// no leg is held to the envelope during the merge (always observed in the tests, not proven
+// when a leg is held); worst case 10.4 s on langley-vms.
 //
 // NC2 (fade_in_cycles) is not used: the recovery time follows from ACMAX and the error state.
 //
