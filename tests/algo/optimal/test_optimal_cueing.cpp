@@ -100,6 +100,44 @@ TEST(OptimalCueing, TiltRateNeverExceedsBdlimUnderLargeSurgeStep) {
   EXPECT_GT(max_desired_rate, 2.0f * seed::kTiltLimit.rate_limit_radps);
 }
 
+// Eq. (3.5): while the rate limit holds the tilt back, the translation keeps the pilot's
+// head (RRS = (0, 0, RRS(3)) in Fr_S, above the centroid) where the desired, unlimited tilt
+// would have put it. Head position from L_SI of the tilt (Eq. 2.1), in double; Eq. (3.5) is
+// its small-angle form, so the two agree to a few percent of the compensating offset (a sign
+// slip would be off by twice the offset).
+TEST(OptimalCueing, Eq35KeepsThePilotsHeadWhereTheUnlimitedTiltPutsIt) {
+  const double rz = static_cast<double>(seed::kPilotHeadZ_m);
+  for (int axis = 0; axis < 2; ++axis) {  // 0: surge step -> pitch tilt, 1: sway -> roll tilt
+    OptimalCueing c;
+    run(c, Mode::Reset, {}, 2);
+    run(c, Mode::Hold, {}, 2);
+    AircraftInput in;
+    in.accel_mps2(axis) = 6.0f;
+    double worst = 0.0, max_offset = 0.0;
+    for (int k = 0; k < steps(20.0); ++k) {
+      const PlatformCommand& out = c.step(Mode::Operate, in);
+      const TiltState& t = c.tilt();
+      // Pitch tilt theta moves a point (0,0,z) to x = z sin(theta); roll phi to y = -z sin(phi).
+      const int tilt_axis = axis == 0 ? 1 : 0;
+      const double sign = axis == 0 ? 1.0 : -1.0;
+      const double head_limited =
+          static_cast<double>(out.position_m(axis)) +
+          sign * rz * std::sin(static_cast<double>(t.limited_angle(tilt_axis)));
+      const double head_desired = static_cast<double>(c.integrator().displacement(axis)) +
+                                  sign * rz * std::sin(static_cast<double>(t.angle(tilt_axis)));
+      worst = std::max(worst, std::abs(head_limited - head_desired));
+      max_offset =
+          std::max(max_offset, std::abs(static_cast<double>(out.position_m(axis)) -
+                                        static_cast<double>(c.integrator().displacement(axis))));
+    }
+    std::printf("Eq. 3.5 axis %d: max tilt-compensating offset %.4f m, head mismatch %.2g m\n",
+                axis, max_offset, worst);
+    EXPECT_GT(max_offset, 0.02);  // the rate limit was active and compensated
+    // Eq. (3.5) is the small-angle form (angle for sin): that is all that remains.
+    EXPECT_LT(worst, 0.05 * max_offset);
+  }
+}
+
 // A sustained surge step: the platform moves forward and washes back toward neutral, while
 // the tilt holds the sustained cue. The steady tilt is the coded tilt filter's DC gain
 // b1/a0 = P2N1/P1D0 times the scaled input A2N(1) of GAINOPT3.
