@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "kinematics_test_support.hpp"
 #include "mcc/algo/kinematics/invplf.hpp"
@@ -13,6 +15,12 @@ namespace {
 using test::langley_geometry;
 
 constexpr float kDegToRad = 1.0f / 57.296f;  // the listing's 57.296
+
+std::string sci(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3e", v);
+  return buf;
+}
 
 // F_j = |L A_j + R - B_j|^2 - (RLI_j + LENEUT)^2 in double, written from Eq. (2.6) only.
 double residual_d(const PlatformGeometry& g, const double q[6], const LegVector& rli, int j) {
@@ -87,8 +95,9 @@ TEST(Invplf, RoundTripWithTightenedTolerancesOver1000WorkspacePoses) {
   EXPECT_LT(worst_pos, 1e-4);
   EXPECT_LT(worst_ang, 1e-4);
   EXPECT_LE(max_it, 10);
-  RecordProperty("worst_position_error_m", std::to_string(worst_pos));
-  RecordProperty("worst_angle_error_rad", std::to_string(worst_ang));
+  RecordProperty("worst_position_error_m", sci(worst_pos));
+  RecordProperty("worst_angle_error_rad", sci(worst_ang));
+  RecordProperty("max_iterations", max_it);
 }
 
 TEST(Invplf, ColdStartWithSeedTolerancesIsWithinThem) {
