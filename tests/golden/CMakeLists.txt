@@ -72,7 +72,10 @@ mcc_seed_library(mcc_seed_listing_all SOURCES ${SEED_ALL_SOURCES})
 
 # 3. The same listing in double precision (-fdefault-real-8): not a reference, a yardstick.
 #    |single - double| measures the rounding floor that the tolerances are built on.
-mcc_seed_library(mcc_seed_listing_dp SOURCES ${SEED_SOURCES} OPTIONS -fdefault-real-8 -fdefault-double-8)
+mcc_seed_library(mcc_seed_listing_dp SOURCES ${SEED_SOURCES} OPTIONS -fdefault-real-8
+                 -fdefault-double-8)
+mcc_seed_library(mcc_seed_listing_all_dp SOURCES ${SEED_ALL_SOURCES} OPTIONS -fdefault-real-8
+                 -fdefault-double-8)
 
 function(mcc_seed_replay name lib)
   cmake_parse_arguments(E "" "" "OPTIONS" ${ARGN})
@@ -86,6 +89,8 @@ endfunction()
 mcc_seed_replay(seed-replay mcc_seed_listing)
 mcc_seed_replay(seed-replay-all mcc_seed_listing_all)
 mcc_seed_replay(seed-replay-dp mcc_seed_listing_dp OPTIONS -fdefault-real-8 -fdefault-double-8)
+mcc_seed_replay(seed-replay-all-dp mcc_seed_listing_all_dp OPTIONS -fdefault-real-8
+                -fdefault-double-8)
 
 # Structural checks of the transcription (run by golden.seed.self_checks).
 add_executable(seed-check ${SEED_DIR}/seedcheck.f)
@@ -121,13 +126,15 @@ endif()
 # Maneuvers: the replay tool's built-in ones (issue 2/3 names) and golden-maneuvers' own. A
 # built-in name the replay tool does not (yet) list is reported as skipped.
 set(GOLDEN_BUILTIN rest pitch-doublet surge-step takeoff landing-turbulence aggressive-liftoff)
-set(GOLDEN_OWN pitch-doublet surge-step takeoff-roll)
+set(GOLDEN_OWN pitch-doublet surge-step takeoff-roll lateral-mix)
+set(GOLDEN_ALL_BUILTIN pitch-doublet takeoff landing-turbulence)
 
 function(mcc_golden_test name)
-  cmake_parse_arguments(G "" "ALGO;SOURCE;MANEUVER;SEED" "" ${ARGN})
+  cmake_parse_arguments(G "" "ALGO;SOURCE;MANEUVER;SEED;SEED_DP" "" ${ARGN})
   add_test(NAME ${name}
            COMMAND ${CMAKE_COMMAND} -DALGO=${G_ALGO} -DSOURCE=${G_SOURCE}
-                   -DMANEUVER=${G_MANEUVER} -DSEED=${G_SEED} -DCPP=${GOLDEN_CPP}
+                   -DMANEUVER=${G_MANEUVER} -DSEED=${G_SEED} -DSEED_DP=${G_SEED_DP}
+                   -DCPP=${GOLDEN_CPP}
                    -DGEN=$<TARGET_FILE:golden-maneuvers> -DCOMPARE=$<TARGET_FILE:golden-compare>
                    -DWORK=${GOLDEN_WORK}/${name} -P ${GOLDEN_RUN})
   set_tests_properties(${name} PROPERTIES LABELS golden SKIP_REGULAR_EXPRESSION "GOLDEN-SKIP:"
@@ -137,17 +144,76 @@ endfunction()
 foreach(algo optimal nonlinear)
   foreach(m IN LISTS GOLDEN_OWN)
     mcc_golden_test(golden.${algo}.own.${m} ALGO ${algo} SOURCE own MANEUVER ${m}
-                    SEED $<TARGET_FILE:seed-replay>)
+                    SEED $<TARGET_FILE:seed-replay> SEED_DP $<TARGET_FILE:seed-replay-dp>)
   endforeach()
   foreach(m IN LISTS GOLDEN_BUILTIN)
     mcc_golden_test(golden.${algo}.builtin.${m} ALGO ${algo} SOURCE builtin MANEUVER ${m}
-                    SEED $<TARGET_FILE:seed-replay>)
+                    SEED $<TARGET_FILE:seed-replay> SEED_DP $<TARGET_FILE:seed-replay-dp>)
   endforeach()
 endforeach()
 # All presentations per step (nonlinear only).
 foreach(m IN LISTS GOLDEN_OWN)
   mcc_golden_test(golden.nonlinear_all.own.${m} ALGO nonlinear_all SOURCE own MANEUVER ${m}
-                  SEED $<TARGET_FILE:seed-replay-all>)
+                  SEED $<TARGET_FILE:seed-replay-all>
+                  SEED_DP $<TARGET_FILE:seed-replay-all-dp>)
+endforeach()
+foreach(m IN LISTS GOLDEN_ALL_BUILTIN)
+  mcc_golden_test(golden.nonlinear_all.builtin.${m} ALGO nonlinear_all SOURCE builtin
+                  MANEUVER ${m} SEED $<TARGET_FILE:seed-replay-all>
+                  SEED_DP $<TARGET_FILE:seed-replay-all-dp>)
+endforeach()
+
+# The comparator can fail: mutants of the listing (one deliberate slip each, generated at
+# configure time by a text replacement) must be rejected against the reference. Each needs its
+# own library and seed-replay; see docs/golden.md "What the comparison catches".
+#   sign     K3Z's PZ(5,6) term with the wrong sign (STATE4), nonlinear, takeoff-roll
+#   erratum  OFIL3 block C2's R2N6 back to the printed P2N6 in E1 (sign of 0.0008), optimal,
+#            lateral-mix
+#   digit    P1N3 56.8102 -> 56.8120 (3e-5 relative, WINIT2), optimal, pitch-doublet
+set(GOLDEN_MUTANTS sign erratum digit)
+set(mut_sign_file state4)
+set(mut_sign_old "K3Z=BVZ(1)*PZ(1,6)+BVZ(2)*PZ(2,6)+PZ(5,6)")
+set(mut_sign_new "K3Z=BVZ(1)*PZ(1,6)+BVZ(2)*PZ(2,6)-PZ(5,6)")
+set(mut_sign_algo nonlinear)
+set(mut_sign_maneuver takeoff-roll)
+set(mut_erratum_file ofil3)
+set(mut_erratum_old "(R2N2-R1D2*R2N6)*A2NO(2)")
+set(mut_erratum_new "(R2N2-R1D2*P2N6)*A2NO(2)")
+set(mut_erratum_algo optimal)
+set(mut_erratum_maneuver lateral-mix)
+set(mut_digit_file winit2)
+set(mut_digit_old "56.8102,   43.5210")
+set(mut_digit_new "56.8120,   43.5210")
+set(mut_digit_algo optimal)
+set(mut_digit_maneuver pitch-doublet)
+foreach(mut IN LISTS GOLDEN_MUTANTS)
+  set(mut_sources)
+  foreach(r IN LISTS SEED_ROUTINES)
+    if(r STREQUAL mut_${mut}_file)
+      file(READ ${SEED_DIR}/${r}.f text)
+      string(FIND "${text}" "${mut_${mut}_old}" at)
+      if(at LESS 0)
+        message(FATAL_ERROR "golden: mutant ${mut}: '${mut_${mut}_old}' not in ${r}.f")
+      endif()
+      string(REPLACE "${mut_${mut}_old}" "${mut_${mut}_new}" text "${text}")
+      set(out ${CMAKE_CURRENT_BINARY_DIR}/mutant_${mut}/${r}.f)
+      file(WRITE ${out}.tmp "${text}")
+      configure_file(${out}.tmp ${out} COPYONLY)
+      list(APPEND mut_sources ${out})
+    else()
+      list(APPEND mut_sources ${SEED_DIR}/${r}.f)
+    endif()
+  endforeach()
+  mcc_seed_library(mcc_seed_mutant_${mut} SOURCES ${mut_sources})
+  mcc_seed_replay(seed-replay-mutant-${mut} mcc_seed_mutant_${mut})
+  add_test(NAME golden.comparator.rejects_${mut}
+           COMMAND ${CMAKE_COMMAND} -DALGO=${mut_${mut}_algo} -DMANEUVER=${mut_${mut}_maneuver}
+                   -DSEED=$<TARGET_FILE:seed-replay> -DSEED_DP=$<TARGET_FILE:seed-replay-dp>
+                   -DMUTANT=$<TARGET_FILE:seed-replay-mutant-${mut}>
+                   -DGEN=$<TARGET_FILE:golden-maneuvers> -DCOMPARE=$<TARGET_FILE:golden-compare>
+                   -DWORK=${GOLDEN_WORK}/mutant_${mut} -P
+                   ${CMAKE_CURRENT_SOURCE_DIR}/run_mutant.cmake)
+  set_tests_properties(golden.comparator.rejects_${mut} PROPERTIES LABELS golden TIMEOUT 120)
 endforeach()
 
 # The reference itself: its errata-free transcription reproduces the listing's structure

@@ -12,6 +12,10 @@
 //                  2 m/s^2 ground roll from 1 s into OPERATE with a deterministic
 //                  sum-of-sines vertical gust, rotation at 0.05 rad/s for 2 s, lift-off
 //                  (on_ground -> 0, a 1 s climb pull-up of -1 m/s^2), then 4 s of climb.
+//   lateral-mix    the channels the built-in maneuvers leave at rest: sway ay = +1 m/s^2 for
+//                  3 s then -1 m/s^2 for 3 s, a roll-rate doublet p = +-0.15 rad/s (1 s each,
+//                  phi integrated), a 4 s yaw rate r = 0.1 rad/s (psi integrated), and a
+//                  small heave bump az = -0.8 m/s^2 for 0.5 s; 30 s in all.
 //
 // Deterministic (no random numbers), printed with %.9g so every value is exact in float.
 #include <cmath>
@@ -90,11 +94,27 @@ void takeoff_roll() {
   }
 }
 
+void lateral_mix() {
+  Row w;
+  for (long k = 0; k < steps_for(30.0); ++k) {
+    const double t = static_cast<double>(k) * kDt;
+    w.ay = (t >= kCueStart && t < kCueStart + 3.0)         ? 1.0
+           : (t >= kCueStart + 3.0 && t < kCueStart + 6.0) ? -1.0
+                                                           : 0.0;
+    w.p = (t >= 12.0 && t < 13.0) ? 0.15 : ((t >= 13.0 && t < 14.0) ? -0.15 : 0.0);
+    w.r = (t >= 15.0 && t < 19.0) ? 0.1 : 0.0;
+    w.az = (t >= 21.0 && t < 21.5) ? -0.8 : 0.0;
+    print_row(k, w);
+    w.phi += w.p * kDt;
+    w.psi += w.r * kDt;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc == 2 && std::strcmp(argv[1], "--list") == 0) {
-    std::puts("pitch-doublet\nsurge-step\ntakeoff-roll");
+    std::puts("pitch-doublet\nsurge-step\ntakeoff-roll\nlateral-mix");
     return 0;
   }
   if (argc != 2) {
@@ -108,6 +128,8 @@ int main(int argc, char** argv) {
     surge_step();
   } else if (std::strcmp(argv[1], "takeoff-roll") == 0) {
     takeoff_roll();
+  } else if (std::strcmp(argv[1], "lateral-mix") == 0) {
+    lateral_mix();
   } else {
     std::fprintf(stderr, "golden-maneuvers: unknown maneuver '%s'\n", argv[1]);
     return 2;

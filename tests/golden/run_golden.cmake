@@ -1,7 +1,8 @@
 # One golden comparison: run the seed's FORTRAN listing (seed-replay) and the C++ port
 # (mcc-replay) on the same replay input and compare every shared output column.
 #   cmake -DALGO=optimal|nonlinear|nonlinear_all -DSOURCE=builtin|own -DMANEUVER=NAME
-#         -DSEED=seed-replay -DCPP=mcc-replay-or-empty -DGEN=golden-maneuvers
+#         -DSEED=seed-replay -DSEED_DP=seed-replay-dp -DCPP=mcc-replay-or-empty
+#         -DGEN=golden-maneuvers
 #         -DCOMPARE=golden-compare -DWORK=dir -P run_golden.cmake
 # Prints "GOLDEN-SKIP: why" (the test's SKIP_REGULAR_EXPRESSION) when the C++ side, the
 # maneuver or the algorithm is not available yet; fails on any other error or difference.
@@ -53,6 +54,14 @@ if(err)
   message("seed-replay stderr: ${err}")
 endif()
 
+# 2b. the same listing in double precision: the rounding floor of the reference (see
+#     golden-compare --floor)
+execute_process(COMMAND ${SEED_DP} --algo ${seed_algo} INPUT_FILE ${WORK}/input.csv
+                OUTPUT_FILE ${WORK}/seed_dp.csv RESULT_VARIABLE rc ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "seed-replay-dp --algo ${seed_algo} failed (${rc}): ${err}")
+endif()
+
 # 3. the C++ port
 if(NOT CPP)
   message("GOLDEN-SKIP: reference ran (${WORK}/seed.csv); mcc-replay is not built yet")
@@ -71,7 +80,8 @@ if(NOT rc EQUAL 0)
 endif()
 
 # 4. compare
-execute_process(COMMAND ${COMPARE} ${WORK}/seed.csv ${WORK}/cpp.csv RESULT_VARIABLE rc
+execute_process(COMMAND ${COMPARE} ${WORK}/seed.csv ${WORK}/cpp.csv --floor ${WORK}/seed_dp.csv
+                RESULT_VARIABLE rc
                 OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
 if(NOT rc EQUAL 0)

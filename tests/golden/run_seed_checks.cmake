@@ -2,9 +2,9 @@
 #  - seedcheck: restored excitatory vectors follow the listing's pattern, unpacked matrices are
 #    symmetric, the zero pose maps to the rounded-LENEUT legs and back;
 #  - for each own maneuver and both algorithms: seed-replay runs, is deterministic (two runs
-#    byte-identical), and its single-precision output agrees with the same listing run in
-#    double precision (seed-replay-dp) within the golden tolerances: the rounding floor that
-#    the C++ comparison relies on;
+#    byte-identical), and its single-precision output tracks the same listing run in double
+#    precision (seed-replay-dp) within 1e-6 + 1 % of each column's peak (a sanity bound: the
+#    printed table is the rounding floor that golden-compare --floor adds to the tolerances);
 #  - bad input (wrong header, mode 4, non-numeric, missing column) is rejected with status 2.
 #   cmake -DSEED=.. -DSEED_DP=.. -DCHECK=.. -DGEN=.. -DCOMPARE=.. -DWORK=dir -P run_seed_checks.cmake
 cmake_minimum_required(VERSION 3.25)
@@ -17,7 +17,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "seedcheck failed")
 endif()
 
-foreach(m pitch-doublet surge-step takeoff-roll)
+foreach(m pitch-doublet surge-step takeoff-roll lateral-mix)
   execute_process(COMMAND ${GEN} ${m} OUTPUT_FILE ${WORK}/${m}.csv RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "golden-maneuvers ${m} failed")
@@ -41,8 +41,12 @@ foreach(m pitch-doublet surge-step takeoff-roll)
     if(NOT rc EQUAL 0)
       message(FATAL_ERROR "seed-replay-dp --algo ${algo} < ${m} failed (${rc}): ${err}")
     endif()
-    execute_process(COMMAND ${COMPARE} ${base}.dp.csv ${base}.a.csv RESULT_VARIABLE rc
-                    OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    set(sanity)
+    foreach(g pos att vel rate acc legs limited pose)
+      list(APPEND sanity --tol ${g}=1e-6,1e-2,0)
+    endforeach()
+    execute_process(COMMAND ${COMPARE} ${base}.dp.csv ${base}.a.csv ${sanity}
+                    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
     message("== ${m} ${algo}: single vs double precision listing\n${out}${err}")
     if(NOT rc EQUAL 0)
       message(FATAL_ERROR "single-precision listing differs from double beyond tolerance: "
