@@ -8,8 +8,11 @@ C     variant whose NFIL* presentation loops run over all n
 C     (11, 11, 6, 5: target seed-timing-all).
 C
 C     Timed, each on a realistic OPERATE input (a 64 s combination of
-C     surge, sway, heave, roll, pitch and yaw cues, precomputed into
-C     arrays so that only 12 stores per step are added to the step):
+C     surge, sway, heave, roll, pitch and yaw cues with a vertical gust,
+C     precomputed into arrays so that only 12 stores per step are added
+C     to the step, replayed forward and backward so that it stays
+C     continuous; sized so that no leg reaches its braking region: the
+C     program prints how many timed leg steps had the brake set):
 C       optimal    WASHOPT3(3): fairing, turbulence, LIBA, GAINOPT3,
 C                  OFIL3, INTEG3
 C       nonlinear  NEWOPT4(3): fairing, turbulence, LIBA, GAINOPT4,
@@ -41,15 +44,15 @@ C
 C     ---- the input: 64 s of mixed cues at 62.5 Hz ----
       DO K = 1, NIN
         TT = 0.016 * REAL(K - 1)
-        VIN(1, K) = 1.5 * SIN(0.35 * TT) + 0.6 * SIN(1.7 * TT)
-        VIN(2, K) = 0.8 * SIN(0.27 * TT + 1.0)
-        VIN(3, K) = 1.2 * SIN(0.9 * TT + 0.3) + 0.4 * SIN(4.1 * TT)
-        VIN(4, K) = 0.05 * SIN(0.6 * TT + 0.5)
-        VIN(5, K) = 0.06 * SIN(0.45 * TT + 2.0)
-        VIN(6, K) = 0.04 * SIN(0.2 * TT)
-        VIN(7, K) = 0.05 * SIN(0.3 * TT)
-        VIN(8, K) = 0.04 * SIN(0.25 * TT + 0.7)
-        VIN(9, K) = 0.3 * SIN(0.05 * TT)
+        VIN(1, K) = 0.8 * SIN(0.35 * TT) + 0.3 * SIN(1.7 * TT)
+        VIN(2, K) = 0.5 * SIN(0.27 * TT + 1.0)
+        VIN(3, K) = 0.6 * SIN(0.9 * TT + 0.3) + 0.2 * SIN(4.1 * TT)
+        VIN(4, K) = 0.03 * SIN(0.6 * TT + 0.5)
+        VIN(5, K) = 0.04 * SIN(0.45 * TT + 2.0)
+        VIN(6, K) = 0.03 * SIN(0.2 * TT)
+        VIN(7, K) = 0.03 * SIN(0.3 * TT)
+        VIN(8, K) = 0.03 * SIN(0.25 * TT + 0.7)
+        VIN(9, K) = 0.2 * SIN(0.05 * TT)
         VIN(10, K) = 0.
         VIN(11, K) = 0.
         VIN(12, K) = 1.5 * SIN(1.3 * TT) + 0.8 * SIN(3.7 * TT + 1.)
@@ -151,8 +154,8 @@ C     One batch of N optimal OPERATE steps; mean time per step (us).
       INTEGER*8 C0, C1, RATE
       INCLUDE 'wcom2.com'
       INCLUDE 'optint3.com'
-      KK = 1
-      IDIR = 1
+C     the sweep position persists from batch to batch (static storage)
+      DATA KK /1/, IDIR /1/
       CALL SYSTEM_CLOCK(C0, RATE)
       DO K = 1, N
         CALL PINGPONG(KK, IDIR, NIN)
@@ -173,8 +176,8 @@ C     One batch of N nonlinear OPERATE steps; mean time per step (us).
       INTEGER*8 C0, C1, RATE
       INCLUDE 'wcom2.com'
       INCLUDE 'optint3.com'
-      KK = 1
-      IDIR = 1
+C     the sweep position persists from batch to batch (static storage)
+      DATA KK /1/, IDIR /1/
       CALL SYSTEM_CLOCK(C0, RATE)
       DO K = 1, N
         CALL PINGPONG(KK, IDIR, NIN)
@@ -196,8 +199,8 @@ C     One batch of N JACKDRVR + INVPLF calls on recorded desired poses.
       INCLUDE 'comint2.com'
       INCLUDE 'matrix1c.com'
       COMMON /TIMCNT/ NBRAKE
-      KK = 1
-      IDIR = 1
+C     the sweep position persists from batch to batch (static storage)
+      DATA KK /1/, IDIR /1/
       CALL SYSTEM_CLOCK(C0, RATE)
       DO K = 1, N
         CALL PINGPONG(KK, IDIR, NIN)
