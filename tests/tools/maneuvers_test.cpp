@@ -148,17 +148,24 @@ TEST_P(EveryManeuver, AttitudeIsTheIntegralOfTheBodyRates) {
 }
 
 TEST_P(EveryManeuver, GroundSpeedIsTheIntegralOfTheHorizontalAcceleration) {
-  // VGSPD is the horizontal inertial speed throughout (runway and air): d(VGSPD)/dt must be the
-  // x component of L_SI * ACA (Eq. 2.1) (psi = 0: along the runway).
+  // VGSPD is the horizontal speed of the aircraft's reference point (main gear on the runway,
+  // c.g. in flight) throughout; the cockpit, where ACA is taken, moves relative to it only while
+  // the aircraft rotates. So wherever the body rates are zero, the integral of the x component
+  // of L_SI * ACA (Eq. 2.1; psi = 0: along the runway) must equal the change of VGSPD.
   for (const float dt : {0.016f, 0.002f}) {
     const auto s = make(GetParam(), dt);
     double v = s[0].input.ground_speed_mps, worst = 0.0;
+    std::size_t checked = 0;
     for (std::size_t i = 1; i < s.size(); ++i) {
       const double h = static_cast<double>(s[i].t_s) - static_cast<double>(s[i - 1].t_s);
       v += 0.5 * h * (inertial_accel(s[i - 1])[0] + inertial_accel(s[i])[0]);
+      if (s[i].input.omega_radps.norm() != 0.0f)
+        continue;
+      ++checked;
       worst = std::max(worst, std::fabs(v - static_cast<double>(s[i].input.ground_speed_mps)));
     }
-    EXPECT_LT(worst, 1e-3) << "dt " << dt;  // m/s, over up to 57 s (measured <= 1.4e-4)
+    EXPECT_GT(checked, s.size() / 2);
+    EXPECT_LT(worst, 1e-3) << "dt " << dt;  // m/s, over up to 57 s
   }
 }
 
@@ -249,14 +256,25 @@ Peaks peaks(const std::vector<Sample>& s) {
 TEST(Maneuvers, PitchDoubletIsARateDoubletThatReturnsToLevel) {
   const auto s = make("pitch-doublet", 0.002f);
   const Peaks p = peaks(s);
-  // q = +-(pi/2) * 3 deg / 1.5 s = +-3.14 deg/s; theta peaks at +3 deg and returns to 0.
-  EXPECT_NEAR(p.q_max, 0.5 * M_PI * 3.0 * kDeg / 1.5, 1e-5);
-  EXPECT_NEAR(p.q_min, -0.5 * M_PI * 3.0 * kDeg / 1.5, 1e-5);
+  // Cycloidal attitude ramps of 3 deg over 1.5 s, up then down: q = +-2 * 3 deg / 1.5 s =
+  // +-4 deg/s; theta peaks at +3 deg and returns to 0.
+  EXPECT_NEAR(p.q_max, 2.0 * 3.0 * kDeg / 1.5, 1e-5);
+  EXPECT_NEAR(p.q_min, -2.0 * 3.0 * kDeg / 1.5, 1e-5);
   EXPECT_NEAR(p.theta_max, 3.0 * kDeg, 1e-6);
   EXPECT_NEAR(s.back().input.euler_rad.y(), 0.0, 1e-7);
-  // Normal acceleration from the flight path: V * 0.6 * q_peak = 2.30 m/s^2 (up = -z first).
-  EXPECT_NEAR(p.az_inertial_min, -70.0 * 0.6 * p.q_max, 0.01);
-  EXPECT_NEAR(p.az_inertial_max, 70.0 * 0.6 * p.q_max, 0.01);
+  // Vertical: the flight path (0.6 of the attitude, 0.8 s later, at 70 m/s: up to
+  // 70 * 0.6 * 0.070 = 2.9 m/s^2) plus the cockpit's 17 m lever arm on q' (up to
+  // 17 * 2 pi * 3 deg / 1.5^2 s^2 = 2.5 m/s^2), which do not peak together. The cockpit's vertical
+  // speed returns to zero once the path is level again and the rotation has stopped.
+  EXPECT_GT(-p.az_inertial_min, 2.5);
+  EXPECT_LT(-p.az_inertial_min, 5.4);
+  EXPECT_GT(p.az_inertial_max, 2.5);
+  EXPECT_LT(p.az_inertial_max, 5.4);
+  double w = 0.0;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    w += 0.5 * 0.002 * (inertial_accel(s[i - 1])[2] + inertial_accel(s[i])[2]);
+  }
+  EXPECT_NEAR(w, 0.0, 1e-3);
   for (const Sample& x : s)
     EXPECT_FALSE(x.input.on_ground);
 }
@@ -310,25 +328,33 @@ TEST_P(Liftoff, RollsRotatesLiftsOffOnceAndClimbs) {
   const Peaks p = peaks(s);
   EXPECT_NEAR(p.q_max * 180.0 / M_PI, c.q_peak_degps, 0.01);
   EXPECT_NEAR(s.back().input.euler_rad.y(), c.rotation_deg * kDeg, 1e-6);
-  // Vertical speed: the integral of the inertial vertical acceleration. On the runway the
-  // roughness is an exact second derivative of a bounded profile, so the vertical speed stays
-  // small; after lift-off it builds to the climb rate (up = -z).
-  double w = 0.0, w_max_on_ground = 0.0;
+  // Vertical speed of the cockpit: the integral of the inertial vertical acceleration. On the
+  // runway before the rotation only the roughness acts, the exact second derivative of a
+  // bounded profile, so it stays small. The rotation on the main gear lifts the cockpit (20 m
+  // lever arm); once the rotation has stopped, the cockpit climbs with the aircraft at the
+  // climb rate (up = -z).
+  double w = 0.0, w_max_before_rotation = 0.0, w_at_liftoff = 0.0;
+  bool rotating = false;
   for (std::size_t i = 1; i < s.size(); ++i) {
     w += 0.5 * static_cast<double>(dt) * (inertial_accel(s[i - 1])[2] + inertial_accel(s[i])[2]);
-    if (i < lo)
-      w_max_on_ground = std::max(w_max_on_ground, std::fabs(w));
+    rotating = rotating || s[i].input.omega_radps.y() != 0.0f;
+    if (!rotating) {
+      w_max_before_rotation = std::max(w_max_before_rotation, std::fabs(w));
+    }
     if (i == lo)
-      w = 0.0;  // the roughness's vertical speed is exactly 0 at lift-off
+      w_at_liftoff = w;
   }
-  EXPECT_LT(w_max_on_ground, 0.05);
+  EXPECT_LT(w_max_before_rotation, 0.05);
+  // At lift-off the cockpit rises at about 20 m * q (still on the gear's trajectory).
+  EXPECT_NEAR(w_at_liftoff, -20.0 * static_cast<double>(s[lo].input.omega_radps.y()),
+              0.1 * 20.0 * static_cast<double>(s[lo].input.omega_radps.y()));
   EXPECT_NEAR(w, -c.climb_rate_mps, 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(
     Builtin, Liftoff,
-    ::testing::Values(LiftoffCase{"takeoff", 12.5, 10.0, 0.5 * M_PI * 12.5 / 5.0},
-                      LiftoffCase{"aggressive-liftoff", 20.0, 25.0, 0.5 * M_PI * 20.0 / 3.0}),
+    ::testing::Values(LiftoffCase{"takeoff", 12.5, 10.0, 2.0 * 12.5 / 6.0},
+                      LiftoffCase{"aggressive-liftoff", 20.0, 25.0, 2.0 * 20.0 / 2.8}),
     [](const auto& p) { return std::string(p.param.name[0] == 't' ? "takeoff" : "aggressive"); });
 
 TEST(Maneuvers, TakeoffRollFeelsTheRunway) {
@@ -337,7 +363,7 @@ TEST(Maneuvers, TakeoffRollFeelsTheRunway) {
   // Roughness: vertical acceleration on the roll, growing with speed (~V^2): peaks of
   // 0.22 + 0.31 m/s^2 at 75 m/s for the two undulations; nothing at standstill.
   double slow = 0.0, fast = 0.0;
-  for (std::size_t i = 0; i < lo; ++i) {
+  for (std::size_t i = 0; i < lo && s[i].input.omega_radps.y() == 0.0f; ++i) {  // before rotation
     const double az = std::fabs(inertial_accel(s[i])[2]);
     if (s[i].input.ground_speed_mps < 20.0f)
       slow = std::max(slow, az);

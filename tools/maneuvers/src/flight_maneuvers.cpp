@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "cosine_ramp.hpp"
 #include "maneuver_model.hpp"
 #include "mcc/maneuvers/maneuvers.hpp"
+#include "ramp.hpp"
 
 namespace mcc::maneuvers::detail {
 
@@ -31,10 +31,11 @@ constexpr double kDoubletEndS = 20.0;
 class PitchDoublet final : public ManeuverModel {
  public:
   PitchDoublet()
-      : theta_(0.0, kOperateStartS,
-               {{kDoubletStartS, kDoubletHalfPeriodS, kDoubletAttitudeDeg * kDegToRad},
-                {kDoubletStartS + kDoubletHalfPeriodS, kDoubletHalfPeriodS,
-                 -kDoubletAttitudeDeg * kDegToRad}}) {}
+      : theta_(
+            0.0, kOperateStartS,
+            {cycloidal_ramp(kDoubletStartS, kDoubletHalfPeriodS, kDoubletAttitudeDeg * kDegToRad),
+             cycloidal_ramp(kDoubletStartS + kDoubletHalfPeriodS, kDoubletHalfPeriodS,
+                            -kDoubletAttitudeDeg * kDegToRad)}) {}
 
   double duration_s() const noexcept override { return kDoubletEndS; }
 
@@ -50,6 +51,10 @@ class PitchDoublet final : public ManeuverModel {
     s.accel_inertial_mps2.x() = -v * std::sin(gamma) * gamma_rate;
     s.accel_inertial_mps2.z() = -v * std::cos(gamma) * gamma_rate;  // z down: climb is -z
     s.ground_speed_mps = v * std::cos(gamma);
+    // The path above is the centre of gravity's; the cockpit, ahead of it, also feels the
+    // pitch acceleration (-17 m * q' up and down).
+    s.accel_inertial_mps2 += pitch_offset_accel_inertial(s.euler_rad.y(), s.euler_rate_radps.y(),
+                                                         theta_.second_rate(t), kCockpitFromCg_m);
     return s;
   }
 
@@ -66,7 +71,8 @@ constexpr double kSurgeEndS = 25.0;
 
 class SurgeStep final : public ManeuverModel {
  public:
-  SurgeStep() : ax_(0.0, kOperateStartS, {{kSurgeStepStartS, kSurgeRiseS, kSurgeAccelMps2}}) {}
+  SurgeStep()
+      : ax_(0.0, kOperateStartS, {cosine_ramp(kSurgeStepStartS, kSurgeRiseS, kSurgeAccelMps2)}) {}
 
   double duration_s() const noexcept override { return kSurgeEndS; }
 

@@ -4,10 +4,10 @@
 #include <cstddef>
 #include <vector>
 
-#include "cosine_ramp.hpp"
 #include "maneuver_model.hpp"
 #include "mcc/maneuvers/dryden_gust.hpp"
 #include "mcc/maneuvers/maneuvers.hpp"
+#include "ramp.hpp"
 #include "runway_roughness.hpp"
 
 namespace mcc::maneuvers::detail {
@@ -46,19 +46,19 @@ constexpr double kGustStepS = 0.002;           // base grid of the gust and its 
 class LandingTurbulence final : public ManeuverModel {
  public:
   LandingTurbulence()
-      : theta_(
-            kApproachAttitudeDeg * kDegToRad, kOperateStartS,
-            {{kFlareStartS + kFlarePitchDelayS, kFlarePitchDurationS, kFlarePitchDeg * kDegToRad},
-             {kTouchdownS + kDerotationDelayS, kDerotationS,
-              -(kApproachAttitudeDeg + kFlarePitchDeg) * kDegToRad}}),
+      : theta_(kApproachAttitudeDeg * kDegToRad, kOperateStartS,
+               {cycloidal_ramp(kFlareStartS + kFlarePitchDelayS, kFlarePitchDurationS,
+                               kFlarePitchDeg * kDegToRad),
+                cycloidal_ramp(kTouchdownS + kDerotationDelayS, kDerotationS,
+                               -(kApproachAttitudeDeg + kFlarePitchDeg) * kDegToRad)}),
         sink_(kApproachAirspeedMps * std::sin(kGlidePathDeg * kDegToRad), kOperateStartS),
         ax_(0.0, kOperateStartS,
-            {{kFlareStartS, kFlareDecelRiseS, kFlareDecelMps2},
-             {kTouchdownS + kBrakingDelayS, kBrakingRiseS, kBrakingDecelMps2}}),
+            {cosine_ramp(kFlareStartS, kFlareDecelRiseS, kFlareDecelMps2),
+             cosine_ramp(kTouchdownS + kBrakingDelayS, kBrakingRiseS, kBrakingDecelMps2)}),
         approach_ground_speed_(kApproachAirspeedMps * std::cos(kGlidePathDeg * kDegToRad)) {
     const double sink0 = sink_.value(kOperateStartS);
-    sink_.add({kFlareStartS, kFlareDurationS, kTouchdownSinkMps - sink0});
-    sink_.add({kTouchdownS, kGearStrokeS, -kTouchdownSinkMps});
+    sink_.add(cosine_ramp(kFlareStartS, kFlareDurationS, kTouchdownSinkMps - sink0));
+    sink_.add(cosine_ramp(kTouchdownS, kGearStrokeS, -kTouchdownSinkMps));
     build_turbulence();
   }
 
@@ -76,11 +76,15 @@ class LandingTurbulence final : public ManeuverModel {
     s.accel_inertial_mps2.z() = sink_.rate(t) + interpolate(plunge_accel_, t);
     s.w_gust_mps = interpolate(gust_, t);
     if (s.on_ground) {
-      const CosineRamp load{kTouchdownS, kGearLoadS, 1.0};
+      const Ramp load = cosine_ramp(kTouchdownS, kGearLoadS, 1.0);
       const GearWeight w{load.value(t), load.rate(t), load.second_rate(t)};
       const double x = approach_ground_speed_ * (t - kOperateStartS) + ax_.integral2(t);
       s.accel_inertial_mps2.z() += roughness_vertical_accel(x, v, ax, w);
     }
+    // The trajectory above is the main gear's; the cockpit follows the flare and the
+    // derotation on the main gear rigidly.
+    s.accel_inertial_mps2 += pitch_offset_accel_inertial(
+        s.euler_rad.y(), s.euler_rate_radps.y(), theta_.second_rate(t), kCockpitFromMainGear_m);
     return s;
   }
 
@@ -99,7 +103,7 @@ class LandingTurbulence final : public ManeuverModel {
                                            .airspeed_mps = kApproachAirspeedMps,
                                            .step_s = kGustStepS,
                                            .seed = kGustSeed});
-    const CosineRamp fade{kFlareStartS, kTouchdownS - kFlareStartS, -1.0};
+    const Ramp fade = cosine_ramp(kFlareStartS, kTouchdownS - kFlareStartS, -1.0);
     double w_a = 0.0;
     for (std::size_t i = 1; i < n; ++i) {
       const double t = kOperateStartS + static_cast<double>(i) * kGustStepS;

@@ -20,20 +20,20 @@ struct Entry {
 constexpr std::array<Entry, 6> kManeuvers{{
   {"rest", "every input zero: unaccelerated flight in still air; the platform must stay at neutral",
    &detail::make_rest},
-  {"pitch-doublet", "pitch-stick doublet at 70 m/s: q = +-3.1 deg/s half-sines (theta +3 deg and back) "
-   "with the flight path following 0.8 s later (a_z up to 2.3 m/s^2)",
+  {"pitch-doublet", "pitch-stick doublet at 70 m/s: q = +-4 deg/s (1 - cos) pulses (theta +3 deg and back); "
+   "cockpit 17 m ahead of the c.g., flight path following 0.8 s later",
    &detail::make_pitch_doublet},
   {"surge-step", "throttle increase in level flight: sustained +1.0 m/s^2 surge from 70 m/s "
    "(0.25 s rise), attitude level",
    &detail::make_surge_step},
   {"takeoff", "takeoff from full stop: 2.6 m/s^2 roll with runway roughness, rotation at 75 m/s "
-   "to 12.5 deg, lift-off at 8 deg (on_ground 1->0), climb to 10 m/s",
+   "to 12.5 deg in 6 s, lift-off at 8 deg (on_ground 1->0), climb to 10 m/s",
    &detail::make_takeoff},
   {"landing-turbulence", "approach at 70 m/s on 3 deg in Dryden vertical gusts (sigma 1.5 m/s), "
    "flare, touchdown at 0.8 m/s sink (on_ground 0->1, -5 m/s^2 spike), braked roll-out",
    &detail::make_landing_turbulence},
-  {"aggressive-liftoff", "Section 6 case: takeoff roll, rotation at 75 m/s to 20 deg in 3 s "
-   "(10.5 deg/s peak), climb rate to 25 m/s in 5 s (vertical accel 7.9 m/s^2 peak)",
+  {"aggressive-liftoff", "Section 6 case: takeoff roll, rotation at 75 m/s to 20 deg in 2.8 s "
+   "(14.3 deg/s peak, cockpit rising on the main gear), climb rate to 25 m/s in 5 s",
    &detail::make_aggressive_liftoff},
 }};
 // clang-format on

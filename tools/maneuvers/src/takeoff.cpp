@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "cosine_ramp.hpp"
 #include "maneuver_model.hpp"
 #include "mcc/maneuvers/maneuvers.hpp"
+#include "ramp.hpp"
 #include "runway_roughness.hpp"
 
 namespace mcc::maneuvers::detail {
@@ -33,20 +33,26 @@ struct LiftoffParams {
   double time_after_liftoff_s;  // end of the maneuver after lift-off
 };
 
-// A normal transport takeoff: 2.5 deg/s average rotation to 12.5 deg, 10 m/s (2000 ft/min)
-// climb built up over 8 s (load factor ~1.2).
-constexpr LiftoffParams kNormalTakeoff{12.5, 5.0, 10.0, 8.0, -0.8, 4.0, 15.0};
+// A normal transport takeoff: rotation to 12.5 deg in 6 s (2.1 deg/s mean, 4.2 deg/s peak),
+// 10 m/s (2000 ft/min) climb built up over 8 s (load factor ~1.2). On langley-vms it stays
+// inside the actuator limits with both algorithms (Section 5.1: after the gain reductions the
+// takeoff was flown within them).
+constexpr LiftoffParams kNormalTakeoff{12.5, 6.0, 10.0, 8.0, -0.8, 4.0, 15.0};
 // Section 6: "aggressive liftoff rotations that resulted in a very high rate of climb and large
-// heave displacement": 20 deg in 3 s (10.5 deg/s peak), 25 m/s (4900 ft/min) climb built up over
-// 5 s (vertical acceleration peak 7.9 m/s^2, load factor ~1.8).
-constexpr LiftoffParams kAggressiveLiftoff{20.0, 3.0, 25.0, 5.0, -1.0, 3.0, 15.0};
+// heave displacement": 20 deg in 2.8 s (7.1 deg/s mean, 14.3 deg/s peak; the cockpit, 20 m ahead
+// of the main gear, rises ~7 m, most of it while the gear is still on the runway, where the
+// on-ground heave gain applies), then 25 m/s (4900 ft/min) of climb built up over 5 s. Drives
+// the optimal algorithm into the seed's braking on langley-vms while the nonlinear one stays out
+// of it (Section 6: "the nonlinear algorithm was less likely to enter the braking region");
+// docs/maneuvers.md gives the figures and the margins.
+constexpr LiftoffParams kAggressiveLiftoff{20.0, 2.8, 25.0, 5.0, -1.0, 3.0, 15.0};
 
 class Takeoff final : public ManeuverModel {
  public:
   explicit Takeoff(const LiftoffParams& p)
       : ax_(0.0, kOperateStartS,
-            {{kBrakeReleaseS, kThrustRiseS, kRollAccelMps2},
-             {kBrakeReleaseS + kThrustRiseS, kDragGrowthS, kDragAccelLossMps2}}),
+            {cosine_ramp(kBrakeReleaseS, kThrustRiseS, kRollAccelMps2),
+             cosine_ramp(kBrakeReleaseS + kThrustRiseS, kDragGrowthS, kDragAccelLossMps2)}),
         theta_(0.0, kOperateStartS),
         climb_(0.0, kOperateStartS) {
     // Rotation starts when the ground speed reaches VR (bisection on the closed form).
@@ -56,15 +62,15 @@ class Takeoff final : public ManeuverModel {
       (ax_.integral(mid) < kRotationSpeedMps ? lo : hi) = mid;
     }
     rotation_s_ = hi;
-    const CosineRamp rotation{rotation_s_, p.rotation_duration_s,
-                              p.rotation_attitude_deg * kDegToRad};
+    const Ramp rotation =
+        cycloidal_ramp(rotation_s_, p.rotation_duration_s, p.rotation_attitude_deg * kDegToRad);
     theta_.add(rotation);
     liftoff_s_ = ramp_time_at_level(rotation, kLiftoffAttitudeDeg * kDegToRad);
     // Gear weight fades from 1 at rotation start to 0 at lift-off (the wing takes the weight).
-    gear_fade_ = {rotation_s_, liftoff_s_ - rotation_s_, -1.0};
+    gear_fade_ = cosine_ramp(rotation_s_, liftoff_s_ - rotation_s_, -1.0);
     // Climb: the vertical speed (down positive) ramps to -climb_rate after lift-off.
-    climb_.add({liftoff_s_, p.climb_buildup_s, -p.climb_rate_mps});
-    ax_.add({liftoff_s_, p.climb_accel_change_s, p.climb_accel_change_mps2});
+    climb_.add(cosine_ramp(liftoff_s_, p.climb_buildup_s, -p.climb_rate_mps));
+    ax_.add(cosine_ramp(liftoff_s_, p.climb_accel_change_s, p.climb_accel_change_mps2));
     end_s_ = liftoff_s_ + p.time_after_liftoff_s;
   }
 
@@ -84,6 +90,9 @@ class Takeoff final : public ManeuverModel {
       const GearWeight w{1.0 + gear_fade_.value(t), gear_fade_.rate(t), gear_fade_.second_rate(t)};
       s.accel_inertial_mps2.z() += roughness_vertical_accel(ax_.integral2(t), v, ax, w);
     }
+    // The trajectory above is the main gear's; the cockpit rises as the nose rotates up.
+    s.accel_inertial_mps2 += pitch_offset_accel_inertial(
+        s.euler_rad.y(), s.euler_rate_radps.y(), theta_.second_rate(t), kCockpitFromMainGear_m);
     return s;
   }
 
@@ -91,7 +100,7 @@ class Takeoff final : public ManeuverModel {
   RampProfile ax_;     // horizontal inertial acceleration
   RampProfile theta_;  // pitch attitude
   RampProfile climb_;  // vertical speed (down positive); its rate is the vertical accel
-  CosineRamp gear_fade_{};
+  Ramp gear_fade_{};
   double rotation_s_ = 0.0;
   double liftoff_s_ = 0.0;
   double end_s_ = 0.0;

@@ -59,8 +59,14 @@ std::string largest_offset(const StepTable& t, std::size_t r) {
       worst = k;
     }
   }
-  return "|" + std::string(CommandColumns::kNames[worst]) +
-         "| = " + general(3, static_cast<double>(worst_v));
+  // Units of the CommandColumns groups: x y z, phi theta psi, xd yd zd, phid thetad psid.
+  constexpr std::array<std::string_view, 4> kUnits{" m", " rad", " m/s", " rad/s"};
+  std::string s = "|";
+  s.append(CommandColumns::kNames[worst]);
+  s.append("| = ");
+  s.append(general(3, static_cast<double>(worst_v)));
+  s.append(kUnits[worst / 3]);
+  return s;
 }
 
 }  // namespace
