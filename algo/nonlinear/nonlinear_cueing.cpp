@@ -1,8 +1,6 @@
 // NEWOPT4 (listing 8.8) with NFILX/NFILY/NFILZ/NFILR, STATE4 and INTEG4.
 #include "mcc/algo/nonlinear/nonlinear_cueing.hpp"
 
-#include <algorithm>
-
 #include "mcc/algo/common/discrete_time.hpp"
 #include "mcc/algo/common/liba.hpp"
 #include "mcc/algo/common/reset_drive.hpp"
@@ -27,10 +25,6 @@ float yaw_alpha(float psi, float alpha_max) noexcept {
   return alpha >= alpha_max ? alpha_max : alpha;
 }
 
-int presentations_for(int requested, int states) noexcept {
-  return std::min(std::max(requested, 1), states);
-}
-
 }  // namespace
 
 NonlinearCueing::NonlinearCueing(const NonlinearConfig& cfg) noexcept
@@ -39,10 +33,10 @@ NonlinearCueing::NonlinearCueing(const NonlinearConfig& cfg) noexcept
       tilt_limit_{seed::kTiltLimit.rate_limit_radps,
                   tilt_feedback_at(seed::kTiltLimit.feedback_per_step, cfg.dt_s)},
       fairing_(fairing_factor_at(seed::kFairingFactor, cfg.dt_s)),
-      presentations_{presentations_for(cfg.presentations, SurgeNetwork::kStates),
-                     presentations_for(cfg.presentations, SwayNetwork::kStates),
-                     presentations_for(cfg.presentations, HeaveNetwork::kStates),
-                     presentations_for(cfg.presentations, YawNetwork::kStates)},
+      presentations_{SurgeNetwork::clamp_presentations(cfg.presentations),
+                     SwayNetwork::clamp_presentations(cfg.presentations),
+                     HeaveNetwork::clamp_presentations(cfg.presentations),
+                     YawNetwork::clamp_presentations(cfg.presentations)},
       surge_net_(nonlinear::kSurgeRiccati,
                  learning_rate_at(nonlinear::kSurgeRiccati.learning_rate, cfg.dt_s)),
       sway_net_(nonlinear::kSwayRiccati,
