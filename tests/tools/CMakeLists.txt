@@ -3,6 +3,10 @@
 mcc_add_gtest(mcc_tools_test
   SOURCES random_dryden_test.cpp maneuvers_test.cpp input_csv_test.cpp replay_run_test.cpp
   LIBS mcc_maneuvers mcc_replay_io mcc_test_alloc_counter)
+# The runway maneuvers against the langley-vms board and the seed braking (issue 3).
+mcc_add_gtest(mcc_tools_braking_test
+  SOURCES braking_maneuvers_test.cpp
+  LIBS mcc_maneuvers mcc_boards)
 
 # ---- mcc-replay command-line tests (label cli) ----
 set(MCC_REPLAY_CLI ${CMAKE_CURRENT_SOURCE_DIR}/cli/replay_cli.cmake)

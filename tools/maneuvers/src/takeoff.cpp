@@ -40,11 +40,11 @@ struct LiftoffParams {
 constexpr LiftoffParams kNormalTakeoff{12.5, 6.0, 10.0, 8.0, -0.8, 4.0, 15.0};
 // Section 6: "aggressive liftoff rotations that resulted in a very high rate of climb and large
 // heave displacement": 20 deg in 2.8 s (7.1 deg/s mean, 14.3 deg/s peak; the cockpit, 20 m ahead
-// of the main gear, rises ~7 m, most of it while the gear is still on the runway, where the
-// on-ground heave gain applies), then 25 m/s (4900 ft/min) of climb built up over 5 s. Drives
-// the optimal algorithm into the seed's braking on langley-vms while the nonlinear one stays out
-// of it (Section 6: "the nonlinear algorithm was less likely to enter the braking region");
-// docs/maneuvers.md gives the figures and the margins.
+// of the main gear, rises 7 m, and its upward acceleration comes almost all while the gear is
+// still on the runway, where the on-ground heave gain applies), then 25 m/s (4900 ft/min) of
+// climb built up over 5 s. Drives the optimal algorithm into the seed's braking on langley-vms
+// while the nonlinear one stays out of it (Section 6: "the nonlinear algorithm was less likely
+// to enter the braking region"); docs/maneuvers.md gives the figures and the margins.
 constexpr LiftoffParams kAggressiveLiftoff{20.0, 2.8, 25.0, 5.0, -1.0, 3.0, 15.0};
 
 class Takeoff final : public ManeuverModel {
