@@ -37,6 +37,8 @@ function(mcc_seed_library name)
   add_library(${name} STATIC ${L_SOURCES})
   target_include_directories(${name} PRIVATE ${SEED_DIR})
   target_compile_options(${name} PRIVATE ${SEED_FFLAGS} ${L_OPTIONS})
+  # The listing is plain FORTRAN 77: no C preprocessor over it (its '//' and quotes are text).
+  set_target_properties(${name} PROPERTIES Fortran_PREPROCESS OFF)
 endfunction()
 
 # 1. The listing as printed: 3 excitatory-vector presentations per step (DO L=1,3).
@@ -83,7 +85,7 @@ function(mcc_seed_replay name lib)
   target_include_directories(${name} PRIVATE ${SEED_DIR})
   target_compile_options(${name} PRIVATE ${SEED_FFLAGS} ${E_OPTIONS})
   target_link_libraries(${name} PRIVATE ${lib})
-  set_target_properties(${name} PROPERTIES LINKER_LANGUAGE Fortran)
+  set_target_properties(${name} PROPERTIES LINKER_LANGUAGE Fortran Fortran_PREPROCESS OFF)
 endfunction()
 
 mcc_seed_replay(seed-replay mcc_seed_listing)
@@ -96,16 +98,19 @@ mcc_seed_replay(seed-replay-all-dp mcc_seed_listing_all_dp OPTIONS -fdefault-rea
 add_executable(seed-check ${SEED_DIR}/seedcheck.f)
 target_include_directories(seed-check PRIVATE ${SEED_DIR})
 target_compile_options(seed-check PRIVATE ${SEED_FFLAGS})
+set_target_properties(seed-check PROPERTIES Fortran_PREPROCESS OFF)
 target_link_libraries(seed-check PRIVATE mcc_seed_listing)
 
 # Peer timings of the listing (docs/golden.md "Peer timings"); not a test.
 add_executable(seed-timing ${SEED_DIR}/seedtiming.f)
 target_include_directories(seed-timing PRIVATE ${SEED_DIR})
 target_compile_options(seed-timing PRIVATE ${SEED_FFLAGS})
+set_target_properties(seed-timing PROPERTIES Fortran_PREPROCESS OFF)
 target_link_libraries(seed-timing PRIVATE mcc_seed_listing)
 add_executable(seed-timing-all ${SEED_DIR}/seedtiming.f)
 target_include_directories(seed-timing-all PRIVATE ${SEED_DIR})
 target_compile_options(seed-timing-all PRIVATE ${SEED_FFLAGS})
+set_target_properties(seed-timing-all PROPERTIES Fortran_PREPROCESS OFF)
 target_link_libraries(seed-timing-all PRIVATE mcc_seed_listing_all)
 
 # Host-side helpers (C++).
