@@ -63,7 +63,9 @@ C*****
       A(2,2)=SIN(S)*SIN(T)*SIN(P)+COS(S)*COS(P)
       A(2,3)=COS(T)*SIN(P)
       A(3,1)=COS(S)*SIN(T)*COS(P)+SIN(S)*SIN(P)
-      A(3,2)=-SIN(S)*SIN(T)*COS(P)-COS(S)*SIN(P)
+C MCC-ERRATUM: the listing prints -SIN(S)*SIN(T)*COS(P); A is L_SI^T and
+C L_SI(2,3) of Eq. 2.1 (and JACKDRVR's LLIS(2,3)) has +. docs/errata.md E15.
+      A(3,2)=SIN(S)*SIN(T)*COS(P)-COS(S)*SIN(P)
       A(3,3)=COS(T)*COS(P)
       DO 17 I=1,6
       F(I)=XM(I)**2.+YM(I)**2.+ZM(I)**2.+XS(I)**2.+YS(I)**2.+
