@@ -179,9 +179,9 @@ int main(int argc, char** argv) {
   auto* man = app.add_option("--maneuver", o.maneuver, "write this built-in maneuver's input CSV")
                   ->check(CLI::IsMember(names))
                   ->excludes(algo);
-  auto* list = app.add_flag("--list-maneuvers", o.list, "list the built-in maneuvers")
-                   ->excludes(algo)
-                   ->excludes(man);
+  app.add_flag("--list-maneuvers", o.list, "list the built-in maneuvers")
+      ->excludes(algo)
+      ->excludes(man);
   app.add_flag("--summary", o.summary, "print a short run summary on stderr")->needs(algo);
   try {
     app.parse(argc, argv);
@@ -200,7 +200,6 @@ int main(int argc, char** argv) {
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitUsage;
   }
-  (void)list;
   if (o.list)
     return list_maneuvers();
   if (!o.maneuver.empty())
