@@ -9,8 +9,10 @@ std::atomic<bool> g_armed{false};
 std::atomic<std::size_t> g_count{0};
 
 void* counted_alloc(std::size_t size, std::size_t align) {
-  if (g_armed.load(std::memory_order_relaxed)) g_count.fetch_add(1, std::memory_order_relaxed);
-  if (size == 0) size = 1;
+  if (g_armed.load(std::memory_order_relaxed))
+    g_count.fetch_add(1, std::memory_order_relaxed);
+  if (size == 0)
+    size = 1;
   void* p = nullptr;
   if (align <= alignof(std::max_align_t)) {
     p = std::malloc(size);
@@ -18,22 +20,31 @@ void* counted_alloc(std::size_t size, std::size_t align) {
     const std::size_t rounded = (size + align - 1) / align * align;
     p = std::aligned_alloc(align, rounded);
   }
-  if (p == nullptr) throw std::bad_alloc();
+  if (p == nullptr)
+    throw std::bad_alloc();
   return p;
 }
 }  // namespace
 
 namespace mcc::test {
-std::size_t allocation_count() noexcept { return g_count.load(); }
+std::size_t allocation_count() noexcept {
+  return g_count.load();
+}
 ScopedAllocationCount::ScopedAllocationCount() noexcept {
   g_count.store(0);
   g_armed.store(true);
 }
-ScopedAllocationCount::~ScopedAllocationCount() { g_armed.store(false); }
+ScopedAllocationCount::~ScopedAllocationCount() {
+  g_armed.store(false);
+}
 }  // namespace mcc::test
 
-void* operator new(std::size_t size) { return counted_alloc(size, alignof(std::max_align_t)); }
-void* operator new[](std::size_t size) { return counted_alloc(size, alignof(std::max_align_t)); }
+void* operator new(std::size_t size) {
+  return counted_alloc(size, alignof(std::max_align_t));
+}
+void* operator new[](std::size_t size) {
+  return counted_alloc(size, alignof(std::max_align_t));
+}
 void* operator new(std::size_t size, std::align_val_t a) {
   return counted_alloc(size, static_cast<std::size_t>(a));
 }
@@ -54,11 +65,27 @@ void* operator new[](std::size_t size, const std::nothrow_t&) noexcept {
     return nullptr;
   }
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
+void operator delete(void* p) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept {
+  std::free(p);
+}

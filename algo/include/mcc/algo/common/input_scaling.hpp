@@ -67,8 +67,10 @@ inline ScaledInputs scale_inputs(const InputScalingGains& g, const CubicGain& he
   Vec3 ba = euler_rates_radps.cwiseAbs();
   const float aam = std::max(aa.x(), std::max(aa.y(), aa.z()));
   const float bam = std::max(ba.x(), std::max(ba.y(), ba.z()));
-  if (aam > accel_limit_mps2) aa *= accel_limit_mps2 / aam;
-  if (bam > g.rate_limit_radps) ba *= g.rate_limit_radps / bam;
+  if (aam > accel_limit_mps2)
+    aa *= accel_limit_mps2 / aam;
+  if (bam > g.rate_limit_radps)
+    ba *= g.rate_limit_radps / bam;
   ScaledInputs out;
   out.accel_mps2 << detail::signed_cubic(g.surge, aa.x(), accel_inertial_mps2.x()),
       detail::signed_cubic(g.sway, aa.y(), accel_inertial_mps2.y()),

@@ -16,7 +16,7 @@ inline Mat3 body_to_inertial(const Vec3& euler_rad) noexcept {
   const float spsi = std::sin(euler_rad.z()), cpsi = std::cos(euler_rad.z());
   Mat3 l;
   l << cpsi * cth, cpsi * sth * sphi - spsi * cphi, cpsi * sth * cphi + spsi * sphi,  //
-      spsi * cth, spsi * sth * sphi + cpsi * cphi, spsi * sth * cphi - cpsi * sphi,    //
+      spsi * cth, spsi * sth * sphi + cpsi * cphi, spsi * sth * cphi - cpsi * sphi,   //
       -sth, cth * sphi, cth * cphi;
   return l;
 }

@@ -11,11 +11,11 @@
 namespace mcc::algo {
 
 struct ResetDriveParams {
-  float translational_accel_limit_mps2 = 0.294f;  // T_ACCLIM (0.03 g)
+  float translational_accel_limit_mps2 = 0.294f;    // T_ACCLIM (0.03 g)
   float translational_velocity_limit_mps = 0.610f;  // T_VELLIM
-  float angular_accel_limit_radps2 = 0.03491f;     // A_ACCLIM (2 deg/s^2)
-  float angular_velocity_limit_radps = 0.2617f;    // A_VELLIM (15 deg/s)
-  float two_zeta_omega_radps = 3.0f;               // TWOZOMGN
+  float angular_accel_limit_radps2 = 0.03491f;      // A_ACCLIM (2 deg/s^2)
+  float angular_velocity_limit_radps = 0.2617f;     // A_VELLIM (15 deg/s)
+  float two_zeta_omega_radps = 3.0f;                // TWOZOMGN
 };
 
 namespace detail {

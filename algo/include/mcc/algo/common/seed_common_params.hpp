@@ -18,9 +18,9 @@ inline constexpr float kTimeStepS = 0.016f;  // DT (Section 4.2)
 inline constexpr float kPilotHeadZ_m = -2.1946f;
 
 inline constexpr TiltLimitParams kTiltLimit{0.0873f, 0.005f};  // BDLIM, Eq. (3.3)
-inline constexpr TiltTrimParams kTiltTrim{-0.019f, 0.333333f, 0.019f, 0.333333f};  // T1N1..T2D0
+inline constexpr TiltTrimParams kTiltTrim{-0.019f, 0.333333f, 0.019f, 0.333333f};      // T1N1..T2D0
 inline constexpr RunwayRoughnessParams kRunwayRoughness{0.0f, 0.00027f, 30.0f, 0.1f};  // XKA0..XKG
-inline constexpr float kFairingFactor = 0.939413f;  // EA
-inline constexpr ResetDriveParams kResetDrive{};    // RESETC2 PARAMETERs
+inline constexpr float kFairingFactor = 0.939413f;                                     // EA
+inline constexpr ResetDriveParams kResetDrive{};  // RESETC2 PARAMETERs
 
 }  // namespace mcc::algo::seed

@@ -28,8 +28,8 @@ struct TiltLimitParams {
 //   BETASTL = BETASTLO + clamp(DIF, -BDLIM*DT, BDLIM*DT);  BSDTL = (BETASTL - BETASTLO)/DT
 // then the "old" values move on (BETASTO, BETASTLO, BSDTO), as in INTEG3 / INTEG4.
 inline void limit_tilt_channel(TiltState& s, int k, const TiltLimitParams& p, float dt) noexcept {
-  const float dif = p.feedback_per_step * (s.angle(k) - s.limited_angle_old(k)) +
-                    (s.angle(k) - s.angle_old(k));
+  const float dif =
+      p.feedback_per_step * (s.angle(k) - s.limited_angle_old(k)) + (s.angle(k) - s.angle_old(k));
   const float step = p.rate_limit_radps * dt;
   s.limited_angle(k) = s.limited_angle_old(k) + std::max(-step, std::min(step, dif));
   s.limited_rate(k) = (s.limited_angle(k) - s.limited_angle_old(k)) / dt;

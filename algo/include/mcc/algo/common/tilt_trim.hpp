@@ -9,9 +9,9 @@
 namespace mcc::algo {
 
 struct TiltTrimParams {
-  float roll_gain = -0.019f;       // T1N1 (b1 of the roll filter, from a_y)
+  float roll_gain = -0.019f;           // T1N1 (b1 of the roll filter, from a_y)
   float roll_pole_radps = 0.333333f;   // T1D0 (a0)
-  float pitch_gain = 0.019f;       // T2N1 (b1 of the pitch filter, from a_x)
+  float pitch_gain = 0.019f;           // T2N1 (b1 of the pitch filter, from a_x)
   float pitch_pole_radps = 0.333333f;  // T2D0 (a0)
 };
 
@@ -24,9 +24,11 @@ class TiltTrim {
   void step(const TiltTrimParams& p, const Vec3& accel_body_mps2, TiltState& tilt,
             PlatformCommand& cmd, float dt) noexcept {
     // Observable-canonical washout: x' = -a0*(x + b1*u), y = x + b1*u (explicit Euler).
-    const float xh0 = xh_old_(0) + dt * (-p.roll_pole_radps * (xh_old_(0) + p.roll_gain * accel_old_(1)));
+    const float xh0 =
+        xh_old_(0) + dt * (-p.roll_pole_radps * (xh_old_(0) + p.roll_gain * accel_old_(1)));
     tilt.rate(0) = xh0 + p.roll_gain * accel_body_mps2.y();
-    const float xh1 = xh_old_(1) + dt * (-p.pitch_pole_radps * (xh_old_(1) + p.pitch_gain * accel_old_(0)));
+    const float xh1 =
+        xh_old_(1) + dt * (-p.pitch_pole_radps * (xh_old_(1) + p.pitch_gain * accel_old_(0)));
     tilt.rate(1) = xh1 + p.pitch_gain * accel_body_mps2.x();
     const Vec2 xh(xh0, xh1);
     for (int k = 0; k < 2; ++k) {

@@ -49,10 +49,10 @@ inline float heave_accel_limit_for(const InputScalingGains& g, bool on_ground) n
 // Runway roughness (WINIT2: XKA0, XKAS, WB, XKG): z offset XKA*sin((WB + XKG*VGSPD)*T)
 // added to the heave displacement by INTEG3 / INTEG4.
 struct RunwayRoughnessParams {
-  float amplitude_in_air_m = 0.0f;          // XKA0
-  float amplitude_on_ground_m = 0.00027f;   // XKAS
-  float base_frequency_radps = 30.0f;       // WB
-  float speed_gain_rad_per_m = 0.1f;        // XKG: rad/s per m/s of ground speed
+  float amplitude_in_air_m = 0.0f;         // XKA0
+  float amplitude_on_ground_m = 0.00027f;  // XKAS
+  float base_frequency_radps = 30.0f;      // WB
+  float speed_gain_rad_per_m = 0.1f;       // XKG: rad/s per m/s of ground speed
 };
 
 // XKA = (1 - SQWASHP)*XKA0 + SQWASHP*XKAS.

@@ -20,15 +20,15 @@ struct StrokeLimits {
 
 struct LimiterParams {
   StrokeLimits stroke{};
-  float brake_decel_mps2 = 0.7f;  // ACMAX (a_b)
-  int fade_in_cycles = 400;       // NC2 at DT = 0.016 s (6.4 s); convert with cycles_at()
-  float dt_s = 0.016f;            // H
+  float brake_decel_mps2 = 0.7f;      // ACMAX (a_b)
+  int fade_in_cycles = 400;           // NC2 at DT = 0.016 s (6.4 s); convert with cycles_at()
+  float dt_s = 0.016f;                // H
   float braking_coefficient = 0.99f;  // b0 (the listing's 1.98 = 2*b0)
   float clamp_fraction = 0.999f;      // final clamp to 0.999 of the limits
 };
 
 struct LimiterOutput {
-  LegVector extension_m = LegVector::Zero();  // RLI: limited extensions sent to the actuators
+  LegVector extension_m = LegVector::Zero();   // RLI: limited extensions sent to the actuators
   LegVector velocity_mps = LegVector::Zero();  // RLID
   LegVector accel_mps2 = LegVector::Zero();    // RLIDD
   bool brake = false;  // FLAG2: 1 from brake onset until release (seed); "limiting" (others)
