@@ -1,19 +1,28 @@
-// mcc-replay: runs a cueing algorithm over an aircraft-state CSV (stdin -> stdout), or writes a
-// built-in maneuver's input CSV. docs/replay.md describes usage, formats and errors.
+// mcc-replay: runs a cueing algorithm over an aircraft-state CSV (stdin -> stdout), then the
+// platform kinematics of a board (JACKDRVR legs, the seed or envelope limiter, INVPLF, RESETC2's
+// braked branch), or writes a built-in maneuver's input CSV. docs/replay.md describes usage,
+// formats and errors.
 
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "mcc/algo/cueing.hpp"
+#include "mcc/algo/kinematics/envelope_limiter.hpp"
+#include "mcc/algo/kinematics/seed_braking_limiter.hpp"
 #include "mcc/algo/nonlinear/nonlinear_cueing.hpp"
 #include "mcc/algo/optimal/optimal_cueing.hpp"
+#include "mcc/boards/algo_params.hpp"
+#include "mcc/boards/board_file.hpp"
+#include "mcc/boards/registry.hpp"
 #include "mcc/maneuvers/maneuvers.hpp"
 #include "mcc/replay/input_csv.hpp"
+#include "mcc/replay/kinematics_columns.hpp"
 #include "mcc/replay/replay_run.hpp"
 #include "mcc/replay/run_report.hpp"
 
@@ -22,7 +31,7 @@ namespace {
 using mcc::maneuvers::Sample;
 
 constexpr int kExitOk = 0;
-constexpr int kExitBadInput = 1;  // input rejected, output not written, or algorithm failure
+constexpr int kExitBadInput = 1;  // input or board file rejected, output not written, failure
 constexpr int kExitUsage = 2;     // command-line error
 
 void error(const std::string& msg) {
@@ -48,10 +57,42 @@ struct Options {
   std::string algo;
   std::string presentations;
   std::string maneuver;
-  float dt_s = mcc::algo::seed::kTimeStepS;
+  std::string board_name;  // --board (empty: MCC_BOARD)
+  std::string board_file;  // --board-file
+  std::string limiter = "seed";
+  float dt_s = mcc::algo::seed::kTimeStepS;  // --dt, or the board's DT when not given
+  bool dt_given = false;
   bool list = false;
   bool summary = false;
 };
+
+// --board / --board-file (or the compiled-in default), validated. On failure prints every
+// error (each names its field) and returns nullopt.
+std::optional<mcc::boards::NamedBoard> load_board(const Options& o) {
+  mcc::boards::BoardLoadResult r = mcc::boards::select_board(o.board_name, o.board_file);
+  if (r.ok())
+    return std::move(r.board);
+  const std::string where =
+      o.board_file.empty() ? "board '" + o.board_name + "'" : "board file '" + o.board_file + "'";
+  for (const mcc::boards::BoardError& e : r.errors)
+    error(where + ": " + e.field + ": " + e.message);
+  return std::nullopt;
+}
+
+// The loop time step: --dt, else the board's DT (which must be a step the tool accepts).
+bool choose_dt(Options& o, const mcc::boards::Board& board) {
+  if (o.dt_given)
+    return true;
+  const float dt = board.dt_s;
+  if (!(dt >= mcc::maneuvers::kMinStepS && dt <= mcc::maneuvers::kMaxStepS)) {
+    error("the board's loop.dt_s = " + std::to_string(dt) + " s is outside [" +
+          std::to_string(mcc::maneuvers::kMinStepS) + ", " +
+          std::to_string(mcc::maneuvers::kMaxStepS) + "] s; give --dt");
+    return false;
+  }
+  o.dt_s = dt;
+  return true;
+}
 
 // "all" or an integer >= 1.
 bool parse_presentations(const std::string& text, int& n) {
@@ -95,7 +136,7 @@ int write_maneuver(const Options& o) {
   return kExitOk;
 }
 
-int replay(const Options& o) {
+int replay(const Options& o, const mcc::boards::NamedBoard& board) {
   std::string text;
   if (!read_all(stdin, text)) {
     error("reading stdin failed");
@@ -108,15 +149,16 @@ int replay(const Options& o) {
     return kExitBadInput;
   }
 
+  // DT and the pilot's head RRS(3) (Eq. 3.5) of the board.
+  mcc::algo::CueingConfig cueing_cfg = mcc::boards::cueing_config_of(board.board);
+  cueing_cfg.dt_s = o.dt_s;
   std::unique_ptr<mcc::algo::MotionCueing> cueing;
   std::string algo_name = o.algo;
   if (o.algo == "optimal") {
-    mcc::algo::CueingConfig cfg;
-    cfg.dt_s = o.dt_s;
-    cueing = std::make_unique<mcc::algo::OptimalCueing>(cfg);
+    cueing = std::make_unique<mcc::algo::OptimalCueing>(cueing_cfg);
   } else {
     mcc::algo::NonlinearConfig cfg;
-    cfg.dt_s = o.dt_s;
+    static_cast<mcc::algo::CueingConfig&>(cfg) = cueing_cfg;
     if (!o.presentations.empty())
       (void)parse_presentations(o.presentations, cfg.presentations);
     cueing = std::make_unique<mcc::algo::NonlinearCueing>(cfg);
@@ -125,8 +167,18 @@ int replay(const Options& o) {
                      : " (" + std::to_string(cfg.presentations) + " presentations)";
   }
 
+  // The limiter at this dt: NC2 keeps its duration in seconds (board cycles of the board's DT;
+  // for a 0.016-s board this is algo::cycles_at).
+  const mcc::algo::LimiterParams lp = mcc::boards::limiter_params_of(board.board, o.dt_s);
+  std::unique_ptr<mcc::algo::LegLimiter> limiter;
+  if (o.limiter == "envelope")
+    limiter = std::make_unique<mcc::algo::EnvelopeLimiter>(lp);
+  else
+    limiter = std::make_unique<mcc::algo::SeedBrakingLimiter>(lp);
+
   mcc::replay::CommandColumns command_columns;
-  mcc::replay::ReplayRunner runner(*cueing, {&command_columns});
+  mcc::replay::KinematicsColumns kinematics(mcc::boards::geometry_of(board.board), *limiter);
+  mcc::replay::ReplayRunner runner(*cueing, {&command_columns, &kinematics});
   runner.prepare(samples.size());
   const auto start = std::chrono::steady_clock::now();
   runner.run(samples);
@@ -151,7 +203,11 @@ int replay(const Options& o) {
     return kExitBadInput;
   }
   if (o.summary) {
-    const mcc::replay::SummaryInfo info{algo_name, o.dt_s, elapsed.count(), warnings.size()};
+    const mcc::replay::KinematicsSummaryInfo kin_info{
+        board.name, o.limiter, board.board.extension_limit_m, board.board.retraction_limit_m,
+        kinematics.stats()};
+    const mcc::replay::SummaryInfo info{algo_name, o.dt_s, elapsed.count(), warnings.size(),
+                                        &kin_info};
     std::fputs(mcc::replay::format_summary(table, info).c_str(), stderr);
   }
   return kExitOk;
@@ -174,14 +230,28 @@ int main(int argc, char** argv) {
                  "nonlinear only: excitatory-vector presentations per step, N >= 1 or 'all' "
                  "(default 3, as in the seed)")
       ->needs(algo);
-  app.add_option("--dt", o.dt_s, "time step in seconds (default 0.016, the seed's DT)")
-      ->check(CLI::Range(mcc::maneuvers::kMinStepS, mcc::maneuvers::kMaxStepS));
+  auto* dt = app.add_option("--dt", o.dt_s,
+                            "time step in seconds (default: the board's DT, 0.016 on langley-vms)")
+                 ->check(CLI::Range(mcc::maneuvers::kMinStepS, mcc::maneuvers::kMaxStepS));
+  auto* board = app.add_option("--board", o.board_name,
+                               "built-in board (default: the compiled-in " +
+                                   std::string(mcc::boards::default_board_name()) + ")");
+  auto* board_file =
+      app.add_option("--board-file", o.board_file, "board file (TOML, docs/boards.md)")
+          ->excludes(board);
+  app.add_option("--limiter", o.limiter,
+                 "actuator-extension limiter: seed (Appendix A braking, default) or envelope "
+                 "(docs/envelope-limiter.md)")
+      ->check(CLI::IsMember({"seed", "envelope"}))
+      ->needs(algo);
   auto* man = app.add_option("--maneuver", o.maneuver, "write this built-in maneuver's input CSV")
                   ->check(CLI::IsMember(names))
                   ->excludes(algo);
   app.add_flag("--list-maneuvers", o.list, "list the built-in maneuvers")
       ->excludes(algo)
-      ->excludes(man);
+      ->excludes(man)
+      ->excludes(board)
+      ->excludes(board_file);
   app.add_flag("--summary", o.summary, "print a short run summary on stderr")->needs(algo);
   try {
     app.parse(argc, argv);
@@ -196,13 +266,25 @@ int main(int argc, char** argv) {
     if (!o.presentations.empty() && o.algo != "nonlinear") {
       throw CLI::ValidationError("--presentations", "applies to --algo nonlinear only");
     }
+    if (!o.board_name.empty() && mcc::boards::find_builtin_board(o.board_name) == nullptr) {
+      std::string known;
+      for (const auto& b : mcc::boards::builtin_boards())
+        known += (known.empty() ? "" : ", ") + std::string(b.name);
+      throw CLI::ValidationError("--board", "no built-in board named '" + o.board_name +
+                                                "' (built-in: " + known +
+                                                "; a site board is given with --board-file)");
+    }
+    o.dt_given = dt->count() > 0;
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? kExitOk : kExitUsage;
   }
   if (o.list)
     return list_maneuvers();
+  const std::optional<mcc::boards::NamedBoard> b = load_board(o);
+  if (!b || !choose_dt(o, b->board))
+    return kExitBadInput;
   if (!o.maneuver.empty())
     return write_maneuver(o);
-  return replay(o);
+  return replay(o, *b);
 }

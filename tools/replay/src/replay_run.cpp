@@ -32,6 +32,9 @@ void ReplayRunner::run(std::span<const maneuvers::Sample> samples) noexcept {
   const std::size_t n = std::min(samples.size(), table_.rows());
   for (std::size_t i = 0; i < n; ++i) {
     const maneuvers::Sample& s = samples[i];
+    const PreStepContext pre{i, s, cueing_};
+    for (OutputStage* stage : stages_)
+      stage->before_step(pre);
     const mcc::algo::PlatformCommand& cmd = cueing_.step(s.mode, s.input);
     const std::span<float> row = table_.row(i);
     row[0] = s.t_s;

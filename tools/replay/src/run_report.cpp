@@ -1,5 +1,6 @@
 #include "mcc/replay/run_report.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -69,7 +70,100 @@ std::string largest_offset(const StepTable& t, std::size_t r) {
   return s;
 }
 
+std::string signed_fixed(int decimals, double a) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%+.*f", decimals, a);
+  return buf;
+}
+
+std::string format_kinematics(const StepTable& table, const KinematicsSummaryInfo& k, float dt_s) {
+  const double dt = static_cast<double>(dt_s);
+  std::string s = "  board " + std::string(k.board) + ", limiter " + std::string(k.limiter) +
+                  " (LLIMH " + fixed(4, static_cast<double>(k.extension_limit_m)) + " m, LLIML " +
+                  fixed(4, static_cast<double>(k.retraction_limit_m)) + " m)\n";
+  s += "  legs, limited r (desired l): range, largest use of the stroke (fraction of the limit "
+       "on its side)\n";
+  for (int j = 1; j <= 6; ++j) {
+    const std::string n = std::to_string(j);
+    const LegUse r = leg_use(table, "r" + n, k.extension_limit_m, k.retraction_limit_m);
+    const LegUse l = leg_use(table, "l" + n, k.extension_limit_m, k.retraction_limit_m);
+    s += "    leg " + n + ": r [" + signed_fixed(4, static_cast<double>(r.min_m)) + ", " +
+         signed_fixed(4, static_cast<double>(r.max_m)) + "] m, use " +
+         fixed(4, static_cast<double>(r.use)) + " (l [" +
+         signed_fixed(4, static_cast<double>(l.min_m)) + ", " +
+         signed_fixed(4, static_cast<double>(l.max_m)) + "] m, use " +
+         fixed(4, static_cast<double>(l.use)) + ")\n";
+  }
+  const BrakeFigures b = brake_figures(table);
+  s += "  braked: " + std::to_string(b.braked_steps) + " steps (" +
+       fixed(3, static_cast<double>(b.braked_steps) * dt) + " s), " + std::to_string(b.onsets) +
+       " onset(s), " + std::to_string(b.releases) + " release(s), " +
+       std::to_string(b.reset_clears) + " cleared by RESET";
+  if (b.first_onset_t_s >= 0.0f)
+    s += ", first onset at t = " + fixed(3, static_cast<double>(b.first_onset_t_s)) + " s";
+  if (b.last_release_t_s >= 0.0f)
+    s += ", last release at t = " + fixed(3, static_cast<double>(b.last_release_t_s)) + " s";
+  s += "\n  ended braked: " + std::string(b.ended_braked ? "yes" : "no") + "\n";
+  const KinematicsStats& st = k.stats;
+  const double mean =
+      st.steps == 0 ? 0.0
+                    : static_cast<double>(st.invplf_iterations) / static_cast<double>(st.steps);
+  s += "  INVPLF: " + std::to_string(st.invplf_failures) + " failed solves of " +
+       std::to_string(st.steps) + " (" + std::to_string(st.invplf_singular) +
+       " singular; last good pose kept), iterations mean " + fixed(3, mean) + ", max " +
+       std::to_string(st.invplf_max_iterations) + "\n";
+  s += "  RESETC2 braked resets (reset from the INVPLF pose): " +
+       std::to_string(st.reset_feedbacks) + "\n";
+  return s;
+}
+
 }  // namespace
+
+BrakeFigures brake_figures(const StepTable& table) {
+  BrakeFigures f;
+  const auto brake_col = table.column_index("brake");
+  const auto mode_col = table.column_index("mode");
+  if (!brake_col || !mode_col || table.rows() == 0)
+    return f;
+  bool prev = false;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    const bool b = table.at(r, *brake_col) != 0.0f;
+    const float t = table.at(r, 0);
+    if (b) {
+      ++f.braked_steps;
+      if (!prev) {
+        ++f.onsets;
+        if (f.first_onset_t_s < 0.0f)
+          f.first_onset_t_s = t;
+      }
+    } else if (prev) {
+      if (table.at(r, *mode_col) == kReset)
+        ++f.reset_clears;
+      else
+        ++f.releases;
+      f.last_release_t_s = t;
+    }
+    prev = b;
+  }
+  f.ended_braked = prev;
+  return f;
+}
+
+LegUse leg_use(const StepTable& table, std::string_view column, float extension_limit_m,
+               float retraction_limit_m) {
+  LegUse u;
+  const auto c = table.column_index(column);
+  if (!c)
+    return u;
+  for (std::size_t r = 0; r < table.rows(); ++r) {
+    const float v = table.at(r, *c);
+    u.min_m = std::min(u.min_m, v);
+    u.max_m = std::max(u.max_m, v);
+    const float use = v >= 0.0f ? v / extension_limit_m : -v / retraction_limit_m;
+    u.use = std::max(u.use, use);
+  }
+  return u;
+}
 
 bool at_neutral(const StepTable& table, std::size_t r, const NeutralTolerance& tol) {
   const CommandIndex ci(table);
@@ -158,6 +252,8 @@ std::string format_summary(const StepTable& table, const SummaryInfo& info,
   s += std::string("  ended at neutral: ") + (neutral ? "yes" : "no") + " (last mode " +
        mode_name(table.at(last, *mode_col)) +
        (neutral ? ")" : ", " + largest_offset(table, last) + ")") + "\n";
+  if (info.kinematics != nullptr)
+    s += format_kinematics(table, *info.kinematics, info.dt_s);
   s += "  mode-transition warnings: " + std::to_string(info.warnings) + "\n";
   if (info.run_time_s >= 0.0) {
     s += "  step loop: " + fixed(1, info.run_time_s * 1e3) + " ms (" +
