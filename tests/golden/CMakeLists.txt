@@ -135,9 +135,16 @@ set(GOLDEN_OWN pitch-doublet surge-step takeoff-roll lateral-mix)
 set(GOLDEN_ALL_BUILTIN pitch-doublet takeoff landing-turbulence)
 
 function(mcc_golden_test name)
-  cmake_parse_arguments(G "" "ALGO;SOURCE;MANEUVER;SEED;SEED_DP" "" ${ARGN})
+  cmake_parse_arguments(G "" "ALGO;SOURCE;MANEUVER;SEED;SEED_DP;RESET_TAIL_S;TOL" "" ${ARGN})
+  set(tail)
+  if(G_RESET_TAIL_S)
+    list(APPEND tail -DRESET_TAIL_S=${G_RESET_TAIL_S})
+  endif()
+  if(G_TOL)
+    list(APPEND tail "-DTOL=${G_TOL}")
+  endif()
   add_test(NAME ${name}
-           COMMAND ${CMAKE_COMMAND} -DALGO=${G_ALGO} -DSOURCE=${G_SOURCE}
+           COMMAND ${CMAKE_COMMAND} -DALGO=${G_ALGO} -DSOURCE=${G_SOURCE} ${tail}
                    -DMANEUVER=${G_MANEUVER} -DSEED=${G_SEED} -DSEED_DP=${G_SEED_DP}
                    -DCPP=${GOLDEN_CPP}
                    -DGEN=$<TARGET_FILE:golden-maneuvers> -DCOMPARE=$<TARGET_FILE:golden-compare>
@@ -156,6 +163,16 @@ foreach(algo optimal nonlinear)
                     SEED $<TARGET_FILE:seed-replay> SEED_DP $<TARGET_FILE:seed-replay-dp>)
   endforeach()
 endforeach()
+# RESETC2's braked branch: the optimal algorithm ends aggressive-liftoff braked on langley-vms
+# (FLAG2 = 1); 20 s of RESET follow, which start from the INVPLF pose and clear the limiter.
+# From the first RESET step X..PSI = SSI, BETAS (the INVPLF pose) and RESETC2's drive to
+# neutral starts from them, so the desired states carry the pose group's ABS (2e-5: INVPLF's
+# stopping rule) instead of 1e-7; measured 2.5e-5 m (x), 4.0e-5 m (z, inside its floor term),
+# 7.7e-6 rad (theta) on that step, equal to the sx, sz, stheta differences of the step before.
+mcc_golden_test(golden.optimal.builtin.aggressive-liftoff-reset ALGO optimal SOURCE builtin
+                MANEUVER aggressive-liftoff RESET_TAIL_S 20
+                TOL "pos=2e-5,2e-6|att=2e-5,2e-6|vel=2e-5,2e-6|rate=2e-5,2e-6"
+                SEED $<TARGET_FILE:seed-replay> SEED_DP $<TARGET_FILE:seed-replay-dp>)
 # All presentations per step (nonlinear only).
 foreach(m IN LISTS GOLDEN_OWN)
   mcc_golden_test(golden.nonlinear_all.own.${m} ALGO nonlinear_all SOURCE own MANEUVER ${m}

@@ -3,7 +3,8 @@
 #   cmake -DALGO=optimal|nonlinear|nonlinear_all -DSOURCE=builtin|own -DMANEUVER=NAME
 #         -DSEED=seed-replay -DSEED_DP=seed-replay-dp -DCPP=mcc-replay-or-empty
 #         -DGEN=golden-maneuvers
-#         -DCOMPARE=golden-compare -DWORK=dir -P run_golden.cmake
+#         -DCOMPARE=golden-compare -DWORK=dir [-DRESET_TAIL_S=seconds]
+#         [-DTOL=GROUP=ABS,REL[,K]|GROUP=...] -P run_golden.cmake
 # Prints "GOLDEN-SKIP: why" (the test's SKIP_REGULAR_EXPRESSION) when the C++ side, the
 # maneuver or the algorithm is not available yet; fails on any other error or difference.
 cmake_minimum_required(VERSION 3.25)
@@ -44,6 +45,17 @@ else()
   endif()
 endif()
 
+# 1b. RESET_TAIL_S: append that many seconds of RESET (RESETC2's braked branch after a braked
+#     OPERATE; golden-maneuvers --append-reset)
+if(DEFINED RESET_TAIL_S)
+  file(RENAME ${WORK}/input.csv ${WORK}/input_operate.csv)
+  execute_process(COMMAND ${GEN} --append-reset ${RESET_TAIL_S} INPUT_FILE ${WORK}/input_operate.csv
+                  OUTPUT_FILE ${WORK}/input.csv RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "golden-maneuvers --append-reset ${RESET_TAIL_S} failed (${rc}): ${err}")
+  endif()
+endif()
+
 # 2. the reference
 execute_process(COMMAND ${SEED} --algo ${seed_algo} INPUT_FILE ${WORK}/input.csv
                 OUTPUT_FILE ${WORK}/seed.csv RESULT_VARIABLE rc ERROR_VARIABLE err)
@@ -79,8 +91,16 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "mcc-replay ${cpp_args} failed (${rc}): ${err}")
 endif()
 
-# 4. compare
+# 4. compare (TOL: per-test tolerance overrides, '|'-separated golden-compare --tol specs)
+set(tol_args)
+if(DEFINED TOL)
+  string(REPLACE "|" ";" tol_list "${TOL}")
+  foreach(t IN LISTS tol_list)
+    list(APPEND tol_args --tol ${t})
+  endforeach()
+endif()
 execute_process(COMMAND ${COMPARE} ${WORK}/seed.csv ${WORK}/cpp.csv --floor ${WORK}/seed_dp.csv
+                        ${tol_args}
                 RESULT_VARIABLE rc
                 OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
