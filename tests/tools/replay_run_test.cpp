@@ -12,9 +12,13 @@
 #include <vector>
 
 #include "alloc_counter.hpp"
+#include "mcc/algo/kinematics/seed_braking_limiter.hpp"
 #include "mcc/algo/nonlinear/nonlinear_cueing.hpp"
 #include "mcc/algo/optimal/optimal_cueing.hpp"
+#include "mcc/boards/algo_params.hpp"
+#include "mcc/boards/langley_vms.hpp"
 #include "mcc/maneuvers/maneuvers.hpp"
+#include "mcc/replay/kinematics_columns.hpp"
 #include "mcc/replay/replay_run.hpp"
 #include "mcc/replay/run_report.hpp"
 
@@ -136,7 +140,10 @@ TEST_P(BothAlgorithms, TheStepLoopDoesNotAllocate) {
   const auto s = maneuver("landing-turbulence");
   auto algo = make_algo(GetParam());
   CommandColumns cmd;
-  ReplayRunner r(*algo, {&cmd});
+  // With the kinematics stage of mcc-replay (legs, seed limiter, INVPLF) on langley-vms.
+  mcc::algo::SeedBrakingLimiter limiter(mcc::boards::limiter_params_of(mcc::boards::kLangleyVms));
+  mcc::replay::KinematicsColumns kin(mcc::boards::geometry_of(mcc::boards::kLangleyVms), limiter);
+  ReplayRunner r(*algo, {&cmd, &kin});
   r.prepare(s.size());
   {
     mcc::test::ScopedAllocationCount count;

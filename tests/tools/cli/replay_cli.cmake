@@ -5,6 +5,10 @@
 #                  column), nothing on stdout.
 #   CASE=args:     mcc-replay ARGS (comma-separated); checks exit EXIT and stderr/stdout matching
 #                  EXPECT.
+#   CASE=kinematics: --maneuver MANEUVER [GEN_ARGS] | --algo ALGO [ARGS] --summary, twice (ARGS,
+#                  GEN_ARGS comma-separated); checks exit 0, the full header with the kinematics
+#                  columns, one row per input row, bit-identical output, and the summary (stderr)
+#                  matching every regex EXPECT1..EXPECT6 that is defined.
 cmake_minimum_required(VERSION 3.25)
 
 set(header_prefix "t,mode,x,y,z,phi,theta,psi,xd,yd,zd,phid,thetad,psid,xdd,ydd,zdd")
@@ -95,6 +99,47 @@ elseif(CASE STREQUAL "args")
   if(NOT "${out}${err}" MATCHES "${EXPECT}")
     fail("output '${out}${err}' does not match '${EXPECT}'")
   endif()
+elseif(CASE STREQUAL "kinematics")
+  set(full_header "${header_prefix},l1,l2,l3,l4,l5,l6,r1,r2,r3,r4,r5,r6,sx,sy,sz,sphi,stheta,spsi,brake")
+  string(REPLACE "," ";" gen_args "${GEN_ARGS}")
+  string(REPLACE "," ";" args "${ARGS}")
+  set(in "${WORK}/in.csv")
+  execute_process(COMMAND "${REPLAY}" --maneuver ${MANEUVER} ${gen_args}
+                  OUTPUT_FILE "${in}" RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    fail("--maneuver ${MANEUVER} ${gen_args} failed (${rc}): ${err}")
+  endif()
+  foreach(run 1 2)
+    execute_process(COMMAND "${REPLAY}" --algo ${ALGO} ${args} --summary
+                    INPUT_FILE "${in}" OUTPUT_FILE "${WORK}/out${run}.csv"
+                    RESULT_VARIABLE rc ERROR_VARIABLE err)
+    if(NOT rc EQUAL 0)
+      fail("--algo ${ALGO} ${args} failed (${rc}): ${err}")
+    endif()
+  endforeach()
+  file(STRINGS "${WORK}/out1.csv" first LIMIT_COUNT 1)
+  if(NOT first STREQUAL full_header)
+    fail("output header is '${first}', expected '${full_header}'")
+  endif()
+  line_count("${in}" n_in)
+  line_count("${WORK}/out1.csv" n_out)
+  if(NOT n_in EQUAL n_out OR n_in LESS 100)
+    fail("${n_out} output lines for ${n_in} input lines")
+  endif()
+  file(SHA256 "${WORK}/out1.csv" h1)
+  file(SHA256 "${WORK}/out2.csv" h2)
+  if(NOT h1 STREQUAL h2)
+    fail("two runs differ")
+  endif()
+  if(err MATCHES "mcc-replay: warning")
+    fail("unexpected warning: ${err}")
+  endif()
+  foreach(k 1 2 3 4 5 6)
+    if(DEFINED EXPECT${k} AND NOT err MATCHES "${EXPECT${k}}")
+      fail("summary does not match '${EXPECT${k}}':\n${err}")
+    endif()
+  endforeach()
+  message(STATUS "${MANEUVER} | ${ALGO} ${args}: ${n_out} lines, identical twice\n${err}")
 else()
   fail("unknown CASE '${CASE}'")
 endif()

@@ -145,7 +145,9 @@ int replay(const Options& o, const mcc::boards::NamedBoard& board) {
   std::vector<Sample> samples;
   mcc::replay::InputError err;
   if (!mcc::replay::parse_input_csv(text, o.dt_s, samples, err)) {
-    error(mcc::replay::describe(err));
+    const bool spacing = err.column == 1 && err.message.find("--dt") != std::string::npos;
+    error(mcc::replay::describe(err) +
+          (spacing && !o.dt_given ? " (--dt defaults to the board's loop.dt_s)" : ""));
     return kExitBadInput;
   }
 
