@@ -61,14 +61,17 @@ std::vector<std::string> split(const std::string& line) {
   std::vector<std::string> out;
   std::string cell;
   std::istringstream in(line);
-  while (std::getline(in, cell, ',')) out.push_back(cell);
-  if (!line.empty() && line.back() == ',') out.emplace_back();
+  while (std::getline(in, cell, ','))
+    out.push_back(cell);
+  if (!line.empty() && line.back() == ',')
+    out.emplace_back();
   return out;
 }
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return {};
+  if (b == std::string::npos)
+    return {};
   const auto e = s.find_last_not_of(" \t\r");
   return s.substr(b, e - b + 1);
 }
@@ -84,11 +87,13 @@ bool read_table(const char* path, Table& table) {
     std::fprintf(stderr, "golden-compare: %s: empty file\n", path);
     return false;
   }
-  for (const auto& n : split(line)) table.names.push_back(trim(n));
+  for (const auto& n : split(line))
+    table.names.push_back(trim(n));
   long line_no = 1;
   while (std::getline(in, line)) {
     ++line_no;
-    if (trim(line).empty()) continue;
+    if (trim(line).empty())
+      continue;
     const auto cells = split(line);
     if (cells.size() != table.names.size()) {
       std::fprintf(stderr, "golden-compare: %s:%ld: %zu columns, header has %zu\n", path, line_no,
@@ -115,7 +120,8 @@ bool read_table(const char* path, Table& table) {
 
 int column_index(const Table& t, const std::string& name) {
   for (std::size_t i = 0; i < t.names.size(); ++i) {
-    if (t.names[i] == name) return static_cast<int>(i);
+    if (t.names[i] == name)
+      return static_cast<int>(i);
   }
   return -1;
 }
@@ -146,15 +152,19 @@ std::vector<Group> default_groups() {
 bool parse_tol(const char* spec, std::vector<Group>& groups) {
   const char* eq = std::strchr(spec, '=');
   const char* comma = eq != nullptr ? std::strchr(eq, ',') : nullptr;
-  if (eq == nullptr || comma == nullptr) return false;
+  if (eq == nullptr || comma == nullptr)
+    return false;
   const std::string name(spec, static_cast<std::size_t>(eq - spec));
   char* end = nullptr;
   const double a = std::strtod(eq + 1, &end);
-  if (end != comma) return false;
+  if (end != comma)
+    return false;
   const double r = std::strtod(comma + 1, &end);
   double k = -1.0;
-  if (*end == ',') k = std::strtod(end + 1, &end);
-  if (*end != '\0' || !(a >= 0.0) || !(r >= 0.0)) return false;
+  if (*end == ',')
+    k = std::strtod(end + 1, &end);
+  if (*end != '\0' || !(a >= 0.0) || !(r >= 0.0))
+    return false;
   for (auto& g : groups) {
     if (name == g.name) {
       g.tol = {a, r, k >= 0.0 ? k : g.tol.floor_factor};
@@ -194,20 +204,23 @@ int main(int argc, char** argv) {
     }
   }
   if (files.size() != 2) {
-    std::fputs("usage: golden-compare REFERENCE.csv CANDIDATE.csv [--floor DOUBLE.csv] "
-               "[--floor-factor K] [--tol GROUP=ABS,REL[,K]]... [--quiet]\n",
-               stderr);
+    std::fputs(
+        "usage: golden-compare REFERENCE.csv CANDIDATE.csv [--floor DOUBLE.csv] "
+        "[--floor-factor K] [--tol GROUP=ABS,REL[,K]]... [--quiet]\n",
+        stderr);
     return 2;
   }
   Table ref;
   Table cand;
   Table dbl;
-  if (!read_table(files[0], ref) || !read_table(files[1], cand)) return 2;
+  if (!read_table(files[0], ref) || !read_table(files[1], cand))
+    return 2;
   if (floor_file != nullptr) {
-    if (!read_table(floor_file, dbl)) return 2;
+    if (!read_table(floor_file, dbl))
+      return 2;
     if (dbl.rows.size() != ref.rows.size()) {
-      std::fprintf(stderr, "golden-compare: %zu reference rows, %zu floor rows\n",
-                   ref.rows.size(), dbl.rows.size());
+      std::fprintf(stderr, "golden-compare: %zu reference rows, %zu floor rows\n", ref.rows.size(),
+                   dbl.rows.size());
       return 2;
     }
   }
@@ -231,8 +244,8 @@ int main(int argc, char** argv) {
       const double b = cand.rows[k][static_cast<std::size_t>(ic)];
       // t: the C++ replay echoes t as a float (%.9g), the reference as read (double).
       if (std::fabs(a - b) > 1e-6 * std::fmax(1.0, std::fabs(a))) {
-        std::fprintf(stderr, "golden-compare: row %zu: %s differs (%.9g vs %.9g)\n", k + 1, key,
-                     a, b);
+        std::fprintf(stderr, "golden-compare: row %zu: %s differs (%.9g vs %.9g)\n", k + 1, key, a,
+                     b);
         return 1;
       }
     }
@@ -240,8 +253,8 @@ int main(int argc, char** argv) {
 
   std::map<std::string, bool> known{{"t", true}, {"mode", true}};
   std::vector<std::string> skipped;
-  std::printf("%-8s %-7s %12s %10s %12s %12s %12s  %s\n", "group", "column", "max|diff|",
-              "at t", "peak|ref|", "floor", "tolerance", "result");
+  std::printf("%-8s %-7s %12s %10s %12s %12s %12s  %s\n", "group", "column", "max|diff|", "at t",
+              "peak|ref|", "floor", "tolerance", "result");
   for (const auto& g : groups) {
     double worst_ratio = -1.0;
     std::string worst_col;
@@ -276,9 +289,8 @@ int main(int argc, char** argv) {
       const int id = floor_file != nullptr ? column_index(dbl, col) : -1;
       if (id >= 0) {
         for (std::size_t k = 0; k < ref.rows.size(); ++k) {
-          floor_diff =
-              std::fmax(floor_diff, std::fabs(ref.rows[k][static_cast<std::size_t>(ir)] -
-                                              dbl.rows[k][static_cast<std::size_t>(id)]));
+          floor_diff = std::fmax(floor_diff, std::fabs(ref.rows[k][static_cast<std::size_t>(ir)] -
+                                                       dbl.rows[k][static_cast<std::size_t>(id)]));
         }
       }
       const double k_floor = floor_factor >= 0.0 ? floor_factor : g.tol.floor_factor;
@@ -300,16 +312,17 @@ int main(int argc, char** argv) {
       }
     }
     if (compared > 0) {
-      std::printf("GROUP %-6s worst %-7s max|diff| %.3e at t=%.3f (peak %.4e, tol %.3e, %.0f%% "
-                  "of tol) %s\n",
-                  g.name, worst_col.c_str(), worst_diff, worst_t, worst_peak, worst_tol,
-                  worst_tol > 0.0 ? 100.0 * worst_diff / worst_tol : 0.0,
-                  group_ok ? "ok" : "FAIL");
+      std::printf(
+          "GROUP %-6s worst %-7s max|diff| %.3e at t=%.3f (peak %.4e, tol %.3e, %.0f%% "
+          "of tol) %s\n",
+          g.name, worst_col.c_str(), worst_diff, worst_t, worst_peak, worst_tol,
+          worst_tol > 0.0 ? 100.0 * worst_diff / worst_tol : 0.0, group_ok ? "ok" : "FAIL");
     }
     ok = ok && group_ok;
   }
   for (const auto& n : ref.names) {
-    if (known.find(n) == known.end()) skipped.push_back(n + " (no tolerance group)");
+    if (known.find(n) == known.end())
+      skipped.push_back(n + " (no tolerance group)");
   }
   for (const auto& n : cand.names) {
     if (known.find(n) == known.end() && column_index(ref, n) < 0) {
@@ -318,7 +331,8 @@ int main(int argc, char** argv) {
   }
   if (!skipped.empty()) {
     std::printf("skipped columns:");
-    for (const auto& s : skipped) std::printf(" %s;", s.c_str());
+    for (const auto& s : skipped)
+      std::printf(" %s;", s.c_str());
     std::printf("\n");
   }
   std::printf("%s: %zu rows compared\n", ok ? "PASS" : "FAIL", ref.rows.size());

@@ -237,7 +237,8 @@ RunStats run_and_check(const Trajectory& traj, const LimiterParams& p) {
       const double v0 = (d(rli[k - 1], j) - d(rli[k - 2], j)) / dt;
       const double v1 = (d(rli[k], j) - d(rli[k - 1], j)) / dt;
       const double acc = (v1 - v0) / dt;
-      const bool leg_clipped = (mask[k] >> j) & 1u;
+      const bool leg_clipped =
+          ((static_cast<unsigned>(mask[k]) >> static_cast<unsigned>(j)) & 1u) != 0u;
       if (!follow[k] || !follow[k - 1]) {
         // RESTRAIN, and the step that leaves it: the whole acceleration of every leg.
         st.max_brake_accel = std::max(st.max_brake_accel, std::fabs(acc));
