@@ -60,8 +60,7 @@ float NonlinearCueing::runway_time_s() const noexcept {
 }
 
 void NonlinearCueing::reset_from_pose(const PlatformPose& pose) noexcept {
-  reset_pose_ = pose;
-  reset_pose_pending_ = true;
+  reset_request_.request(pose);
 }
 
 void NonlinearCueing::reset_step() noexcept {
@@ -80,11 +79,7 @@ void NonlinearCueing::reset_step() noexcept {
   alpha_ = Alphas{};
 
   // RESETC2: the FLAG2 branch starts from the braked pose, then T = 0 and the drive.
-  if (reset_pose_pending_) {
-    cmd_.position_m = reset_pose_.position_m;
-    cmd_.euler_rad = reset_pose_.euler_rad;
-    reset_pose_pending_ = false;
-  }
+  reset_request_.apply_to(cmd_);
   operate_steps_since_reset_ = 0;  // T = 0.
   reset_drive_step(seed::kResetDrive, cmd_, dt_);
 

@@ -18,8 +18,7 @@ OptimalCueing::OptimalCueing(const CueingConfig& cfg) noexcept
       fairing_(fairing_factor_at(seed::kFairingFactor, cfg.dt_s)) {}
 
 void OptimalCueing::reset_from_pose(const PlatformPose& pose) noexcept {
-  reset_pose_ = pose;
-  reset_pose_pending_ = true;
+  reset_request_.request(pose);
 }
 
 float OptimalCueing::runway_time_s() const noexcept {
@@ -33,11 +32,7 @@ void OptimalCueing::reset_step() noexcept {
   filters_.reset();  // A2NO, BADNO, X1O..X6O = 0
 
   // RESETC2. FLAG2 branch: start from the braked pose (X..PSI = SSI, BETAS).
-  if (reset_pose_pending_) {
-    cmd_.position_m = reset_pose_.position_m;
-    cmd_.euler_rad = reset_pose_.euler_rad;
-    reset_pose_pending_ = false;
-  }
+  reset_request_.apply_to(cmd_);
   operate_steps_since_reset_ = 0;  // T = 0.
   reset_drive_step(seed::kResetDrive, cmd_, dt_);
 

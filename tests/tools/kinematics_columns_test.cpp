@@ -199,9 +199,12 @@ TEST(KinematicsColumns, AggressiveLiftoffBrakesTheSeedLimiterForGoodAndTheEnvelo
   for (std::size_t j = 0; j < 6; ++j)
     EXPECT_EQ(env.table.at(last, kR + j), env.table.at(last, kL + j)) << j;
 
+  // Column names spelled out: "r" + std::to_string(j) trips GCC 12's -Wrestrict false positive
+  // (GCC bug 105329) at -O2.
+  static constexpr std::array<const char*, 6> kRColumns = {"r1", "r2", "r3", "r4", "r5", "r6"};
   for (const Replayed* r : {&seed, &env}) {
     for (int j = 1; j <= 6; ++j) {
-      const auto u = mcc::replay::leg_use(r->table, "r" + std::to_string(j),
+      const auto u = mcc::replay::leg_use(r->table, kRColumns[static_cast<std::size_t>(j - 1)],
                                           kBoard.extension_limit_m, kBoard.retraction_limit_m);
       EXPECT_LE(u.use, 0.999f * (1.0f + 1e-6f)) << "r" << j;
     }

@@ -47,4 +47,27 @@ inline void reset_drive_step(const ResetDriveParams& p, PlatformCommand& c, floa
   }
 }
 
+// RESETC2's braked branch (IF (FLAG2.EQ.1) THEN X..PSI = SSI, BETAS): a one-shot request from
+// the limiter, applied at the start of the next RESET step, before the drive. Velocities are
+// left as they are, as in the listing.
+class ResetPoseRequest {
+ public:
+  void request(const PlatformPose& pose) noexcept {
+    pose_ = pose;
+    pending_ = true;
+  }
+  void apply_to(PlatformCommand& c) noexcept {
+    if (!pending_)
+      return;
+    c.position_m = pose_.position_m;
+    c.euler_rad = pose_.euler_rad;
+    pending_ = false;
+  }
+  bool pending() const noexcept { return pending_; }
+
+ private:
+  bool pending_ = false;  // FLAG2
+  PlatformPose pose_;     // SSI, BETAS (INVPLF of the limited legs)
+};
+
 }  // namespace mcc::algo

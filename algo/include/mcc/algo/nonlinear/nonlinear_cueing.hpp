@@ -147,8 +147,7 @@ class NonlinearCueing final : public MotionCueing {
   Vec2 rotational_angle_old_ = Vec2::Zero();         // BETASRO(1..2)
 
   std::uint32_t operate_steps_since_reset_ = 0;  // T = n * DT
-  bool reset_pose_pending_ = false;              // FLAG2
-  PlatformPose reset_pose_;                      // SSI, BETAS (INVPLF of the limited legs)
+  ResetPoseRequest reset_request_;               // RESETC2 FLAG2 branch
 };
 
 }  // namespace mcc::algo

@@ -80,8 +80,7 @@ class OptimalCueing final : public MotionCueing {
   ScaledInputs scaled_{Vec3::Zero(), Vec3::Zero()};
 
   std::uint32_t operate_steps_since_reset_ = 0;  // T = n * DT
-  bool reset_pose_pending_ = false;              // FLAG2
-  PlatformPose reset_pose_;                      // SSI, BETAS (INVPLF of the limited legs)
+  ResetPoseRequest reset_request_;               // RESETC2 FLAG2 branch
 };
 
 }  // namespace mcc::algo
